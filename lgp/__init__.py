@@ -1,0 +1,32 @@
+"""lgp: Logic-Geometric Programming, optimisation-based task-and-motion planning.
+
+    problem = lgp.load("models/seed_lab")
+    result = lgp.solve(problem)
+    result.best.trajectory.q        # (T, nq) joint values
+
+Imports are lazy: `import lgp` loads no solver.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+__all__ = ["load", "solve", "refine", "SolveOptions", "read_skeleton", "LgpError", "InputError"]
+
+from lgp.errors import InputError, LgpError
+
+
+def __getattr__(name: str) -> Any:
+    if name == "load":
+        from lgp.problem import load
+
+        return load
+    if name in ("solve", "refine", "SolveOptions"):
+        import lgp.solver as solver
+
+        return getattr(solver, name)
+    if name == "read_skeleton":
+        from lgp.problem.skeleton_file import read_skeleton
+
+        return read_skeleton
+    raise AttributeError(f"module 'lgp' has no attribute {name!r}")

@@ -1,0 +1,382 @@
+"""Signed distances between convex coal geometries, with analytic gradients, batched for CasADi.
+
+Conventions (coal's, checked in the tests): for geometries a and b with world witness points
+``w_a``, ``w_b`` and unit normal ``n`` pointing from a to b,
+
+    w_b - w_a = d n,     d > 0 apart, d < 0 penetrating (d = -penetration depth) [m].
+
+Gradient (envelope theorem: the witness points are optimal, so only their explicit pose
+dependence counts).  With ``w = R l + p`` (l the witness point in the geometry's frame):
+
+    ∂d/∂p_a = -n,   ∂d/∂p_b = n,   ∂d/∂R_a[i, j] = -n_i l_a[j],   ∂d/∂R_b[i, j] = n_i l_b[j].
+
+A pose is the 12-vector ``[vec(R) column-major (9); p (3) [m]]`` (see :mod:`lgp.geometry.pose`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import casadi as ca
+import coal
+import numpy as np
+
+from lgp.errors import LgpError
+
+GJK_TOLERANCE = 1e-9
+"""GJK and EPA tolerance [m]: coarser tolerances make distances noisy at 1e-7."""
+
+CURVED_GJK_TOLERANCE = 1e-12
+"""GJK/EPA tolerance [m] for pairs with a cylinder, cone or ellipsoid.  GJK converges on those
+only asymptotically and the witness points (so the gradient) are accurate to ~sqrt(tolerance):
+4e-5 at 1e-9, ~1e-6 at 1e-12.  Spheres and capsules are exact (coal treats them as inflated
+points/segments), as are boxes and convex polytopes."""
+
+EPA_FALLBACK_TOLERANCES = (1e-6, 1e-4)
+"""EPA tolerances [m] retried, in order, when EPA fails: coal then returns -DBL_MAX, which
+happens for a few percent of penetrating pairs with a cylinder at tight tolerances."""
+
+_CURVED = (coal.Cylinder, coal.Cone, coal.Ellipsoid)
+_FAILED = 1e100  # |d| beyond this is coal's failure value (-DBL_MAX), not a distance
+
+
+@dataclass(frozen=True)
+class DistanceSample:
+    """Signed distance ``d`` [m], world witness points ``p_a``, ``p_b`` (3,) [m], unit normal
+    ``n`` (3,) from a to b, with ``p_b - p_a = d n``."""
+
+    d: float
+    p_a: np.ndarray
+    p_b: np.ndarray
+    n: np.ndarray
+
+
+def distance_request(
+    tolerance: float = GJK_TOLERANCE, epa_tolerance: float | None = None
+) -> coal.DistanceRequest:
+    """A signed-distance request with the given GJK and EPA tolerances [m]."""
+    req = coal.DistanceRequest()
+    req.enable_signed_distance = True
+    req.gjk_tolerance = tolerance
+    req.epa_tolerance = tolerance if epa_tolerance is None else epa_tolerance
+    return req
+
+
+def request_chain(
+    geom_a: coal.CollisionGeometry, geom_b: coal.CollisionGeometry
+) -> tuple[coal.DistanceRequest, ...]:
+    """Requests to try in order for a pair: the tight one, then looser EPA fallbacks."""
+    curved = isinstance(geom_a, _CURVED) or isinstance(geom_b, _CURVED)
+    tolerance = CURVED_GJK_TOLERANCE if curved else GJK_TOLERANCE
+    return (distance_request(tolerance),) + tuple(
+        distance_request(tolerance, e) for e in EPA_FALLBACK_TOLERANCES
+    )
+
+
+def _coal_distance(
+    solver: coal.ComputeDistance,
+    t1: coal.Transform3s,
+    t2: coal.Transform3s,
+    requests: tuple[coal.DistanceRequest, ...],
+    res: coal.DistanceResult,
+    pair: int = 0,
+) -> float:
+    """coal's signed distance [m] of pair ``pair``, retrying the fallback requests while EPA fails."""
+    for req in requests:
+        res.clear()  # GJK/EPA pairs keep the min over calls unless cleared
+        d = solver(t1, t2, req, res)
+        if abs(d) < _FAILED:
+            return d
+    raise LgpError(f"signed distance: coal failed on pair {pair} at every tolerance (last value {d})")
+
+
+def _shared_chains(geoms_a: list, geoms_b: list) -> list[tuple[coal.DistanceRequest, ...]]:
+    """The request chain of every pair; pairs of the same tolerance class share one."""
+    shared: dict[bool, tuple[coal.DistanceRequest, ...]] = {}
+    chains = []
+    for a, b in zip(geoms_a, geoms_b):
+        curved = isinstance(a, _CURVED) or isinstance(b, _CURVED)
+        if curved not in shared:
+            shared[curved] = request_chain(a, b)
+        chains.append(shared[curved])
+    return chains
+
+
+def _transform(r: np.ndarray, p: np.ndarray) -> coal.Transform3s:
+    """coal transform of a pose (R 3x3, p 3)."""
+    return coal.Transform3s(np.ascontiguousarray(r, dtype=float), np.asarray(p, dtype=float).reshape(3))
+
+
+def signed_distance(
+    geom_a: coal.CollisionGeometry,
+    pose_a: tuple[np.ndarray, np.ndarray],
+    geom_b: coal.CollisionGeometry,
+    pose_b: tuple[np.ndarray, np.ndarray],
+) -> DistanceSample:
+    """Signed distance between two convex geometries at world poses ``(R, p)`` (numpy)."""
+    res = coal.DistanceResult()
+    solver = coal.ComputeDistance(geom_a, geom_b)
+    chain = request_chain(geom_a, geom_b)
+    d = _coal_distance(solver, _transform(*pose_a), _transform(*pose_b), chain, res)
+    return DistanceSample(
+        float(d), np.array(res.getNearestPoint1()), np.array(res.getNearestPoint2()), np.array(res.normal)
+    )
+
+
+def _rotations(columns: np.ndarray) -> np.ndarray:
+    """(M, 3, 3) C-contiguous rotations from a (12, M) pose array (vec(R) column-major)."""
+    return np.ascontiguousarray(columns[:9].T.reshape(-1, 3, 3).transpose(0, 2, 1))
+
+
+def _vec_outer(n: np.ndarray, l: np.ndarray) -> np.ndarray:
+    """(M, 9) rows ``vec(n_m l_m^T)`` column-major: entry ``i + 3 j`` is ``n_i l_j``."""
+    return np.einsum("mi,mj->mji", n, l).reshape(-1, 9)
+
+
+class _Narrowphase:
+    """Batched signed distances and gradients of M pairs; caches the last evaluation."""
+
+    def __init__(
+        self,
+        geoms_a: Sequence[coal.CollisionGeometry],
+        geoms_b: Sequence[coal.CollisionGeometry],
+        cap: float | None,
+    ) -> None:
+        self.geoms = (list(geoms_a), list(geoms_b))  # keep the geometries alive for coal
+        self.cap = cap
+        self.solvers = [coal.ComputeDistance(a, b) for a, b in zip(*self.geoms)]
+        self.requests = _shared_chains(*self.geoms)
+        self.bounds = (self._bounding_spheres(self.geoms[0]), self._bounding_spheres(self.geoms[1]))
+        self.result = coal.DistanceResult()
+        self.transforms = (coal.Transform3s(), coal.Transform3s())
+        self._last: tuple[np.ndarray, np.ndarray, tuple[np.ndarray, ...]] | None = None
+        self.calls = 0
+
+    @staticmethod
+    def _bounding_spheres(geoms: list[coal.CollisionGeometry]) -> tuple[np.ndarray, np.ndarray]:
+        """Local centres (M, 3) and radii (M,) [m] of spheres bounding each geometry."""
+        for g in geoms:
+            g.computeLocalAABB()
+        centres = np.array([np.array(g.aabb_center, dtype=float) for g in geoms]).reshape(-1, 3)
+        return centres, np.array([float(g.aabb_radius) for g in geoms])
+
+    def evaluate(self, pa: np.ndarray, pb: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(d (M,), ∂d/∂Pa (M, 12), ∂d/∂Pb (M, 12))`` for pose arrays Pa, Pb (12, M)."""
+        last = self._last
+        if last is not None and np.array_equal(last[0], pa) and np.array_equal(last[1], pb):
+            return last[2]
+        out = self._compute(pa, pb)
+        self._last = (pa.copy(), pb.copy(), out)
+        return out
+
+    def _lower_bounds(self, ra: np.ndarray, pa: np.ndarray, rb: np.ndarray, pb: np.ndarray) -> np.ndarray:
+        """Bounding-sphere lower bounds ``|c_a - c_b| - r_a - r_b`` [m] on the distances."""
+        (ca_, ra_), (cb_, rb_) = self.bounds
+        wa = np.einsum("mij,mj->mi", ra, ca_) + pa[9:].T
+        wb = np.einsum("mij,mj->mi", rb, cb_) + pb[9:].T
+        return np.linalg.norm(wb - wa, axis=1) - ra_ - rb_
+
+    def _compute(self, pa: np.ndarray, pb: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """One narrow-phase pass over all pairs (see the module docstring for the gradient)."""
+        self.calls += 1
+        m = len(self.solvers)
+        ra, rb = _rotations(pa), _rotations(pb)
+        ta, tb = pa[9:].T.copy(), pb[9:].T.copy()
+        d, wa, wb, n = np.zeros(m), np.zeros((m, 3)), np.zeros((m, 3)), np.zeros((m, 3))
+        active = np.arange(m)
+        if self.cap is not None:
+            active = np.flatnonzero(self._lower_bounds(ra, pa, rb, pb) < self.cap)
+            d[:] = self.cap
+        if active.size:
+            d[active], witness = self._narrow(ra, ta, rb, tb, active.tolist())
+            wa[active], wb[active], n[active] = witness[:, 0:3], witness[:, 3:6], witness[:, 6:9]
+        if self.cap is not None:
+            above = d >= self.cap
+            d[above], n[above] = self.cap, 0.0
+        la = np.einsum("mji,mj->mi", ra, wa - ta)
+        lb = np.einsum("mji,mj->mi", rb, wb - tb)
+        grad_a = np.hstack([-_vec_outer(n, la), -n])
+        grad_b = np.hstack([_vec_outer(n, lb), n])
+        return d, grad_a, grad_b
+
+    def _narrow(
+        self, ra: np.ndarray, ta: np.ndarray, rb: np.ndarray, tb: np.ndarray, pairs: list[int]
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """coal distances of the listed pairs, and rows ``[w_a, w_b, n]`` (len, 9) [m]."""
+        t1, t2, res, solvers, requests = *self.transforms, self.result, self.solvers, self.requests
+        distances, witness = [], []
+        for k in pairs:
+            t1.setRotation(ra[k])
+            t1.setTranslation(ta[k])
+            t2.setRotation(rb[k])
+            t2.setTranslation(tb[k])
+            distances.append(_coal_distance(solvers[k], t1, t2, requests[k], res, k))
+            # the getters return copies, but ``res.normal`` is a live view into res: copy it
+            witness.append((res.getNearestPoint1(), res.getNearestPoint2(), res.normal.copy()))
+        return np.array(distances), np.array(witness).reshape(len(pairs), 9)
+
+
+def _block_sparsity(m: int) -> ca.Sparsity:
+    """Sparsity (M x 12M) of ∂d/∂P: row k depends on columns 12k .. 12k+11 only."""
+    return ca.Sparsity(m, 12 * m, list(range(12 * m + 1)), [c // 12 for c in range(12 * m)])
+
+
+def _poses(buffer: Any, m: int) -> np.ndarray:
+    """(12, M) view of a dense 12 x M input buffer (column-major nonzeros); None means zeros."""
+    if buffer is None:
+        return np.zeros((12, m))
+    return np.frombuffer(buffer, dtype=np.float64).reshape(m, 12).T
+
+
+def _output(buffer: Any) -> np.ndarray:
+    """Writable float view of an output buffer."""
+    return np.frombuffer(buffer, dtype=np.float64)
+
+
+class PairDistances(ca.Callback):
+    """CasADi function ``(Pa (12 x M), Pb (12 x M)) -> d (1 x M)`` of signed distances [m].
+
+    Column m of Pa/Pb is the world pose ``[vec(R) column-major; p]`` of ``geoms_a[m]`` /
+    ``geoms_b[m]``; ``d[m]`` is their signed distance.  The Jacobian is analytic and
+    block-sparse (24 nonzeros per pair); its own Jacobian is structurally zero, so an
+    exact-Hessian solver treats d as locally linear in the poses (the curvature of the
+    kinematics still enters through the chain rule).  All M pairs are computed in one
+    Python call; the last evaluation is cached, so d and its Jacobian at the same point
+    cost one narrow phase.
+
+    ``cap`` [m] (optional): return ``min(d, cap)`` (gradient 0 above ``cap``), skipping the
+    narrow phase for pairs whose bounding spheres are more than ``cap`` apart.  The value
+    stays continuous and the gradient exact wherever d != cap.
+
+    Keep this object alive while any casadi expression uses it.
+    """
+
+    def __init__(
+        self,
+        geoms_a: Sequence[coal.CollisionGeometry],
+        geoms_b: Sequence[coal.CollisionGeometry],
+        *,
+        cap: float | None = None,
+        name: str = "pair_distances",
+        opts: dict | None = None,
+    ) -> None:
+        ca.Callback.__init__(self)
+        if len(geoms_a) != len(geoms_b) or len(geoms_a) == 0:
+            raise LgpError(
+                f"PairDistances: need two equal, non-empty lists, got {len(geoms_a)} and {len(geoms_b)}"
+            )
+        if cap is not None and not np.isfinite(cap):
+            raise LgpError(f"PairDistances: cap must be finite or None, got {cap}")
+        self.size = len(geoms_a)
+        self.narrowphase = _Narrowphase(geoms_a, geoms_b, cap)
+        self._jacobians: list[_PairDistancesJacobian] = []  # casadi does not own Python callbacks
+        self.construct(name, dict(opts or {}))
+
+    def get_n_in(self) -> int:
+        return 2
+
+    def get_n_out(self) -> int:
+        return 1
+
+    def get_name_in(self, i: int) -> str:
+        return ("Pa", "Pb")[i]
+
+    def get_name_out(self, i: int) -> str:
+        return "d"
+
+    def get_sparsity_in(self, i: int) -> ca.Sparsity:
+        return ca.Sparsity.dense(12, self.size)
+
+    def get_sparsity_out(self, i: int) -> ca.Sparsity:
+        return ca.Sparsity.dense(1, self.size)
+
+    def has_eval_buffer(self) -> bool:
+        return True
+
+    def eval_buffer(self, arg: tuple, res: tuple) -> int:
+        """Distances d (1 x M) at poses Pa, Pb, copy-free on casadi's buffers."""
+        d, _, _ = self.narrowphase.evaluate(_poses(arg[0], self.size), _poses(arg[1], self.size))
+        if res[0] is not None:
+            _output(res[0])[:] = d
+        return 0
+
+    def has_jac_sparsity(self, oind: int, iind: int) -> bool:
+        return True
+
+    def get_jac_sparsity(self, oind: int, iind: int, symmetric: bool) -> ca.Sparsity:
+        return _block_sparsity(self.size)
+
+    def has_jacobian(self) -> bool:
+        return True
+
+    def get_jacobian(self, name: str, inames: list, onames: list, opts: dict) -> ca.Function:
+        """The analytic, block-sparse Jacobian callback (kept alive on self)."""
+        jacobian = _PairDistancesJacobian(name, self, inames, onames, opts)
+        self._jacobians.append(jacobian)
+        return jacobian
+
+
+class _PairDistancesJacobian(ca.Callback):
+    """``(Pa, Pb, d) -> (∂d/∂Pa, ∂d/∂Pb)``, each M x 12M block-sparse; its Jacobian is zero."""
+
+    def __init__(self, name: str, parent: PairDistances, inames: list, onames: list, opts: dict) -> None:
+        ca.Callback.__init__(self)
+        self.parent = parent
+        self.size = parent.size
+        self.names = (list(inames), list(onames))
+        self.sparsity = _block_sparsity(self.size)
+        self._zero: ca.Function | None = None
+        self.construct(name, dict(opts or {}))
+
+    def get_n_in(self) -> int:
+        return 3
+
+    def get_n_out(self) -> int:
+        return 2
+
+    def get_name_in(self, i: int) -> str:
+        return self.names[0][i]
+
+    def get_name_out(self, i: int) -> str:
+        return self.names[1][i]
+
+    def get_sparsity_in(self, i: int) -> ca.Sparsity:
+        return ca.Sparsity.dense(12, self.size) if i < 2 else ca.Sparsity.dense(1, self.size)
+
+    def get_sparsity_out(self, i: int) -> ca.Sparsity:
+        return self.sparsity
+
+    def has_eval_buffer(self) -> bool:
+        return True
+
+    def eval_buffer(self, arg: tuple, res: tuple) -> int:
+        """Jacobian nonzeros; nonzero k of block a is ∂d[k // 12]/∂Pa[k % 12, k // 12]."""
+        poses = (_poses(arg[0], self.size), _poses(arg[1], self.size))
+        _, grad_a, grad_b = self.parent.narrowphase.evaluate(*poses)
+        for buffer, grad in zip(res, (grad_a, grad_b)):
+            if buffer is not None:
+                _output(buffer)[:] = grad.reshape(-1)
+        return 0
+
+    def has_jac_sparsity(self, oind: int, iind: int) -> bool:
+        return True
+
+    def get_jac_sparsity(self, oind: int, iind: int, symmetric: bool) -> ca.Sparsity:
+        return ca.Sparsity(self.sparsity_out(oind).nnz(), self.sparsity_in(iind).nnz())
+
+    def has_jacobian(self) -> bool:
+        return True
+
+    def get_jacobian(self, name: str, inames: list, onames: list, opts: dict) -> ca.Function:
+        """A structurally zero Jacobian: d is treated as linear in the poses."""
+        ins = [ca.MX.sym(n, self.sparsity_in(i)) for i, n in enumerate(inames[:3])]
+        ins += [ca.MX.sym(n, self.sparsity_out(i)) for i, n in enumerate(inames[3:])]
+        outs = [
+            ca.MX(ca.Sparsity(self.sparsity_out(i).numel(), self.sparsity_in(j).numel()))
+            for i in range(2)
+            for j in range(3)
+        ]
+        self._zero = ca.Function(name, ins, outs, inames, onames, opts)
+        return self._zero

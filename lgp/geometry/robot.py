@@ -1,0 +1,183 @@
+"""A robot as Pinocchio sees it: kinematic `Model`, collision `GeometryModel`, gripper, start.
+
+The base pose is folded into the model (joints and frames hanging from the universe are
+moved by it), so every frame placement of the model is a world pose.
+"""
+
+from __future__ import annotations
+
+import os
+import site
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+
+from lgp.errors import LgpError
+from lgp.geometry.scene import RobotSpec
+
+#: example-robot-data robots lgp knows by name: (URDF, SRDF, default gripper frame, finger joints)
+KNOWN_ROBOTS: dict[str, tuple[str, str, str | None, tuple[str, ...]]] = {
+    "panda": (
+        "panda_description/urdf/panda.urdf",
+        "panda_description/srdf/panda.srdf",
+        "panda_hand_tcp",
+        ("panda_finger_joint1", "panda_finger_joint2"),
+    ),
+    "ur5": ("ur_description/urdf/ur5_robot.urdf", "ur_description/srdf/ur5.srdf", None, ()),
+}
+
+
+#: links that make up the hand of the known robots (excluded against the object they grasp)
+KNOWN_HANDS: dict[str, tuple[str, ...]] = {
+    "panda": ("panda_hand", "panda_leftfinger", "panda_rightfinger"),
+}
+
+
+class RobotError(LgpError):
+    """A robot cannot be built as asked; the message lists what would be valid."""
+
+
+@lru_cache(maxsize=1)
+def robots_share_dir() -> Path:
+    """`<site-packages>/cmeel.prefix/share`, where example-robot-data keeps its files."""
+    for base in site.getsitepackages() + [site.getusersitepackages()]:
+        share = Path(base) / "cmeel.prefix" / "share"
+        if (share / "example-robot-data").is_dir():
+            return share
+    raise RobotError("example-robot-data is not installed (pip install example-robot-data)")
+
+
+def resolve_model_files(model: str) -> tuple[str, str | None]:
+    """URDF and SRDF paths for an example-robot-data name."""
+    if model not in KNOWN_ROBOTS:
+        raise RobotError(f"unknown robot {model!r}; known: {', '.join(sorted(KNOWN_ROBOTS))}, or give a URDF path")
+    urdf, srdf, _, _ = KNOWN_ROBOTS[model]
+    robots = robots_share_dir() / "example-robot-data" / "robots"
+    return str(robots / urdf), str(robots / srdf)
+
+
+@dataclass
+class Robot:
+    """One robot of a scene; `q_start` and the limits are in the model's joint order."""
+
+    spec: RobotSpec
+    model: object  # pinocchio.Model
+    geometry: object  # pinocchio.GeometryModel (convex shapes only)
+    gripper_frame: int
+    q_start: np.ndarray
+    lower: np.ndarray
+    upper: np.ndarray
+    gripper_geoms: tuple[int, ...]
+    finger_idx: tuple[int, ...]
+
+    @property
+    def name(self) -> str:
+        return self.spec.name
+
+    @property
+    def nq(self) -> int:
+        return int(self.model.nq)  # type: ignore[attr-defined]
+
+    def joint_names(self) -> list[str]:
+        """One name per configuration coordinate (revolute and prismatic joints have one)."""
+        m = self.model
+        names: list[str] = []
+        for j in range(1, m.njoints):  # type: ignore[attr-defined]
+            nq = m.nqs[j]  # type: ignore[attr-defined]
+            names += [m.names[j]] if nq == 1 else [f"{m.names[j]}[{i}]" for i in range(nq)]  # type: ignore
+        return names
+
+
+def load_robot(spec: RobotSpec) -> Robot:
+    """Build the Pinocchio models of `spec`, with base pose, start and gripper resolved."""
+    import pinocchio as pin
+
+    from lgp.geometry.robot_geometry import collision_model
+
+    urdf, srdf = (spec.urdf, spec.srdf) if spec.urdf else resolve_model_files(spec.model)
+    if not os.path.isfile(urdf):
+        raise RobotError(f"robot {spec.name}: URDF {urdf} not found")
+    model = pin.buildModelFromUrdf(urdf)
+    _apply_base(model, pin.SE3(spec.base[:3, :3], spec.base[:3, 3]))
+    geom = collision_model(model, urdf, srdf, [str(robots_share_dir()), str(Path(urdf).parent)])
+    gripper = _gripper_frame(model, spec)
+    q_start = _start(model, spec, srdf)
+    grip_geoms = _gripper_geoms(model, geom, spec, gripper)
+    fingers = tuple(_joint_q_index(model, j, spec) for j in _finger_names(spec))
+    return Robot(spec, model, geom, gripper, q_start, model.lowerPositionLimit.copy(),
+                 model.upperPositionLimit.copy(), grip_geoms, fingers)
+
+
+def _apply_base(model, base) -> None:  # type: ignore[no-untyped-def]
+    """Move everything attached to the universe by `base` (a pinocchio.SE3)."""
+    for j in range(1, model.njoints):
+        if model.parents[j] == 0:
+            model.jointPlacements[j] = base * model.jointPlacements[j]
+    for f in model.frames:
+        if f.parentJoint == 0 and f.name != "universe":
+            f.placement = base * f.placement
+
+
+def _gripper_frame(model, spec: RobotSpec) -> int:  # type: ignore[no-untyped-def]
+    if not model.existFrame(spec.gripper):
+        frames = ", ".join(f.name for f in model.frames if f.name != "universe")
+        raise RobotError(f"robot {spec.name}: unknown gripper frame {spec.gripper!r}; frames: {frames}")
+    return int(model.getFrameId(spec.gripper))
+
+
+def _finger_names(spec: RobotSpec) -> tuple[str, ...]:
+    if spec.fingers or spec.urdf:
+        return spec.fingers
+    return KNOWN_ROBOTS[spec.model][3]
+
+
+def _joint_q_index(model, joint: str, spec: RobotSpec) -> int:  # type: ignore[no-untyped-def]
+    if not model.existJointName(joint):
+        names = ", ".join(model.names[1:])
+        raise RobotError(f"robot {spec.name}: unknown joint {joint!r}; joints: {names}")
+    return int(model.idx_qs[model.getJointId(joint)])
+
+
+def _start(model, spec: RobotSpec, srdf: str | None) -> np.ndarray:  # type: ignore[no-untyped-def]
+    """The start configuration: as given (list or joint->value), else SRDF `default`, else zeros."""
+    import pinocchio as pin
+
+    q = pin.neutral(model)
+    if spec.start is None and srdf and os.path.isfile(srdf):
+        pin.loadReferenceConfigurations(model, srdf)
+        for e in model.referenceConfigurations:
+            if e.key() == "default":
+                q = np.array(e.data(), dtype=float)
+    elif isinstance(spec.start, dict):
+        for joint, value in spec.start.items():
+            q[_joint_q_index(model, joint, spec)] = value
+    elif spec.start is not None:
+        if len(spec.start) != model.nq:
+            raise RobotError(f"robot {spec.name}: start has {len(spec.start)} values, the model has nq={model.nq}")
+        q = np.array(spec.start, dtype=float)
+    return np.asarray(q, dtype=float)
+
+
+def _gripper_geoms(model, geom, spec: RobotSpec, gripper: int) -> tuple[int, ...]:  # type: ignore
+    """Collision geometries of the hand: on the links named in the spec (or known for the robot),
+    else every geometry on the gripper's joint and the joints below it."""
+    wanted = spec.gripper_links
+    if wanted is None and spec.urdf is None:
+        wanted = KNOWN_HANDS.get(spec.model)
+    if wanted is not None:
+        names = set(wanted)
+        return tuple(i for i, g in enumerate(geom.geometryObjects)
+                     if model.frames[g.parentFrame].name in names or g.name in names)
+    j0 = model.frames[gripper].parentJoint
+    below = {j0} | {j for j in range(1, model.njoints) if j0 in _ancestors(model, j)}
+    return tuple(i for i, g in enumerate(geom.geometryObjects) if g.parentJoint in below)
+
+
+def _ancestors(model, j: int) -> set[int]:  # type: ignore[no-untyped-def]
+    out = set()
+    while j > 0:
+        j = model.parents[j]
+        out.add(j)
+    return out

@@ -1,0 +1,131 @@
+"""Grounding: instantiate lifted action schemas over the type-compatible objects.
+
+A schema a(x_1, ..., x_k) with parameters x_i - T_i is instantiated by every substitution
+σ: x_i ↦ o_i with type(o_i) ⊑ T_i, giving σ(a) = <σ(pre), σ(pre⁻), σ(add), σ(del)>.
+(= x y) and (not (= x y)) are decided while σ is built. A predicate is static if no schema
+adds or deletes it, so its atoms keep their s_0 truth value in every reachable state; σ(a)
+with a static atom in σ(pre) − s_0 or in σ(pre⁻) ∩ s_0 is never applicable and is pruned.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from dataclasses import dataclass
+
+from lgp.logic.strips import Action, Atom, State
+from lgp.logic.type_hierarchy import TypeHierarchy
+
+Binding = Mapping[str, str]
+"""A partial substitution σ: variable ('?x') -> object."""
+
+
+def is_variable(term: str) -> bool:
+    """Variables are written with a leading '?', constants without."""
+    return term.startswith("?")
+
+
+@dataclass(frozen=True)
+class Schema:
+    """A lifted action: atoms over variables ('?x') and constants, plus (in)equality constraints."""
+
+    name: str
+    params: tuple[tuple[str, str], ...]
+    """(variable, type) pairs in declaration order, e.g. (('?r', 'robot'), ('?o', 'movable'))."""
+    pre: frozenset[Atom] = frozenset()
+    pre_neg: frozenset[Atom] = frozenset()
+    add: frozenset[Atom] = frozenset()
+    delete: frozenset[Atom] = frozenset()
+    equal: frozenset[tuple[str, str]] = frozenset()
+    unequal: frozenset[tuple[str, str]] = frozenset()
+
+    def __post_init__(self) -> None:
+        declared = {v for v, _ in self.params}
+        used = {t for atom in self.atoms() for t in atom.args if is_variable(t)}
+        used |= {t for pair in self.equal | self.unequal for t in pair if is_variable(t)}
+        if used - declared or len(declared) != len(self.params):
+            raise ValueError(f"schema {self.name}: undeclared or repeated variables {sorted(used - declared)}")
+
+    def atoms(self) -> Iterator[Atom]:
+        """Every atom mentioned in pre, pre⁻, add or del."""
+        for part in (self.pre, self.pre_neg, self.add, self.delete):
+            yield from part
+
+
+def fluent_predicates(schemas: Sequence[Schema]) -> frozenset[str]:
+    """Predicates some schema adds or deletes; all others are static."""
+    return frozenset(atom.predicate for s in schemas for atom in s.add | s.delete)
+
+
+def substitute(atom: Atom, sigma: Binding) -> Atom:
+    """σ(p(t_1..t_k)) = p(σ(t_1)..σ(t_k)); constants map to themselves."""
+    return Atom(atom.predicate, tuple(sigma.get(t, t) for t in atom.args))
+
+
+Check = tuple[int, Callable[[Binding], bool]]
+"""A test on σ, decided once the first `int` parameters are bound."""
+
+
+def _depth(terms: Sequence[str], order: Mapping[str, int]) -> int:
+    return max((order[t] + 1 for t in terms if is_variable(t)), default=0)
+
+
+def _checks(schema: Schema, static: Callable[[str], bool], init: State) -> list[Check]:
+    """Static-atom and (in)equality tests, each tagged with how many parameters it needs bound."""
+    order = {v: i for i, (v, _) in enumerate(schema.params)}
+    checks: list[Check] = []
+    for atom in (a for a in schema.pre if static(a.predicate)):
+        checks.append((_depth(atom.args, order), lambda s, atom=atom: substitute(atom, s) in init))
+    for atom in (a for a in schema.pre_neg if static(a.predicate)):
+        checks.append((_depth(atom.args, order), lambda s, atom=atom: substitute(atom, s) not in init))
+    for x, y in schema.equal:
+        checks.append((_depth((x, y), order), lambda s, x=x, y=y: s.get(x, x) == s.get(y, y)))
+    for x, y in schema.unequal:
+        checks.append((_depth((x, y), order), lambda s, x=x, y=y: s.get(x, x) != s.get(y, y)))
+    return checks
+
+
+def _bindings(schema: Schema, domains: Sequence[Sequence[str]], checks: list[Check]) -> Iterator[dict[str, str]]:
+    """Backtracking over x_1..x_k; each check runs as soon as its variables are bound."""
+    by_depth: dict[int, list[Callable[[Binding], bool]]] = {}
+    for depth, test in checks:
+        by_depth.setdefault(depth, []).append(test)
+    variables = [v for v, _ in schema.params]
+
+    def extend(sigma: dict[str, str], i: int) -> Iterator[dict[str, str]]:
+        if not all(test(sigma) for test in by_depth.get(i, ())):
+            return
+        if i == len(variables):
+            yield dict(sigma)
+            return
+        for obj in domains[i]:
+            sigma[variables[i]] = obj
+            yield from extend(sigma, i + 1)
+        sigma.pop(variables[i], None)
+
+    yield from extend({}, 0)
+
+
+def instantiate(schema: Schema, sigma: Binding) -> Action:
+    """σ(a) = <σ(pre), σ(pre⁻), σ(add), σ(del)>, named a(σ(x_1), ..., σ(x_k))."""
+    def part(atoms: frozenset[Atom]) -> frozenset[Atom]:
+        return frozenset(substitute(atom, sigma) for atom in atoms)
+
+    args = tuple(sigma[v] for v, _ in schema.params)
+    return Action(schema.name, args, part(schema.pre), part(schema.pre_neg), part(schema.add), part(schema.delete))
+
+
+def ground(
+    schemas: Sequence[Schema],
+    objects: Mapping[str, str],
+    types: TypeHierarchy,
+    init: State,
+    prune_static: bool = True,
+) -> tuple[Action, ...]:
+    """All σ(a) over type-compatible objects (whose static preconditions hold in s_0), sorted by signature."""
+    fluent = fluent_predicates(schemas)
+    actions = []
+    for schema in schemas:
+        domains = [sorted(o for o, t in objects.items() if types.is_subtype(t, pt)) for _, pt in schema.params]
+        checks = _checks(schema, lambda p: prune_static and p not in fluent, init)
+        actions.extend(instantiate(schema, sigma) for sigma in _bindings(schema, domains, checks))
+    return tuple(sorted(actions, key=lambda a: a.signature))

@@ -1,0 +1,271 @@
+"""Loading a PDDL domain and problem into a ground STRIPS Task.
+
+Supported: :strips, :typing (single types, no `either`), :negative-preconditions, :equality and
+domain constants. Names are case-insensitive in PDDL and are lower-cased. Besides what the pddl
+library checks, this module checks that every predicate, object, constant and variable used is
+declared, that arities match, and that init/goal arguments have the predicate's types.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from lgp.logic.grounding import Schema, ground
+from lgp.logic.pddl_errors import SUPPORTED_REQUIREMENTS, SUPPORTED_TEXT, Source, parse_with, section
+from lgp.logic.pddl_formulas import Literals, Place, conjunction
+from lgp.logic.strips import Atom, Goal, Task
+from lgp.logic.type_hierarchy import ROOT, TypeHierarchy
+
+
+@dataclass(frozen=True)
+class Vocabulary:
+    """What a domain declares: its name, requirements, types, constants and predicate signatures."""
+
+    name: str
+    requirements: frozenset[str]
+    types: TypeHierarchy
+    constants: Mapping[str, str]
+    predicates: Mapping[str, tuple[str, ...]]
+    """predicate -> the types of its arguments."""
+
+
+def load_task(domain_path: str | Path, problem_path: str | Path, *, prune_static: bool = True) -> Task:
+    """Parse, check and ground a PDDL domain + problem; InputError (file, line, what) on bad input.
+
+    prune_static=False keeps ground actions whose static preconditions are false in s_0 (never applicable).
+    """
+    from pddl import parse_domain, parse_problem
+
+    domain_source, problem_source = Source.read(domain_path), Source.read(problem_path)
+    domain = parse_with(parse_domain, domain_source)
+    problem = parse_with(parse_problem, problem_source)
+    vocabulary, schemas = read_domain(domain, domain_source)
+    return read_problem(problem, problem_source, vocabulary, schemas, prune_static=prune_static)
+
+
+def read_domain(domain: Any, source: Source) -> tuple[Vocabulary, tuple[Schema, ...]]:
+    """The vocabulary and action schemas of a parsed pddl Domain."""
+    requirements = _requirements(domain.requirements, source)
+    if domain.derived_predicates:
+        raise source.error(f"derived predicates are not supported ({SUPPORTED_TEXT})", source.find_form(":derived"))
+    types = TypeHierarchy.from_mapping({_lower(t): _lower(p) if p else None for t, p in domain.types.items()})
+    constants = _typed_names(domain.constants, types, source, "constant")
+    predicates = _predicates(domain.predicates, types, source)
+    vocabulary = Vocabulary(_lower(domain.name), requirements, types, constants, predicates)
+    schemas = tuple(_schema(a, vocabulary, source) for a in sorted(domain.actions, key=lambda a: _lower(a.name)))
+    names = [s.name for s in schemas]
+    for name in {n for n in names if names.count(n) > 1}:
+        raise source.error(f"action {name} is defined twice", source.find_form(f":action {name}"))
+    return vocabulary, schemas
+
+
+def _lower(name: Any) -> str:
+    return str(name).lower()
+
+
+def _requirements(requirements: Iterable[Any], source: Source) -> frozenset[str]:
+    """The declared requirement names; InputError naming the first unsupported one."""
+    names = sorted(str(r).lstrip(":") for r in requirements)
+    for name in names:
+        if name not in SUPPORTED_REQUIREMENTS:
+            line = source.find_token(f":{name}")
+            raise source.error(f"requirement :{name} is not supported ({SUPPORTED_TEXT})", line)
+    return frozenset(names)
+
+
+def _single_type(term: Any, types: TypeHierarchy, source: Source, what: str) -> str:
+    """The one declared type of a typed name or variable (`object` if untyped)."""
+    tags = sorted(_lower(t) for t in term.type_tags)
+    if len(tags) > 1:
+        raise source.error(f"{what} has an (either ...) type, which is not supported", source.find_form("either"))
+    type_name = tags[0] if tags else ROOT
+    if type_name not in types.types:
+        raise source.error(f"{what} has undeclared type {type_name}", source.find_token(type_name))
+    return type_name
+
+
+def _typed_names(terms: Iterable[Any], types: TypeHierarchy, source: Source, what: str) -> dict[str, str]:
+    """{name: type} for declared constants or objects, sorted by name."""
+    found = {}
+    for term in sorted(terms, key=lambda t: _lower(t.name)):
+        name = _lower(term.name)
+        found[name] = _single_type(term, types, source, f"{what} {name}")
+    return found
+
+
+def _predicates(predicates: Iterable[Any], types: TypeHierarchy, source: Source) -> dict[str, tuple[str, ...]]:
+    """{predicate: argument types}; InputError if a predicate is declared twice."""
+    found: dict[str, tuple[str, ...]] = {}
+    for p in sorted(predicates, key=lambda p: (_lower(p.name), len(p.terms))):
+        name = _lower(p.name)
+        if name in found:
+            line = source.find_form(name, section(":predicates"))
+            raise source.error(f"predicate {name} is declared twice", line)
+        found[name] = tuple(_single_type(v, types, source, f"argument ?{_lower(v.name)} of {name}") for v in p.terms)
+    return found
+
+
+def _schema(action: Any, vocabulary: Vocabulary, source: Source) -> Schema:
+    """The lifted STRIPS schema of a pddl Action."""
+    name = _lower(action.name)
+    at = section(f":action {name}")
+    params = _parameters(action, name, vocabulary, source)
+    pre = conjunction(action.precondition, Place(source, f"the precondition of action {name}", at))
+    effect = conjunction(action.effect, Place(source, f"the effect of action {name}", at))
+    _check_effect(effect, Place(source, f"the effect of action {name}", at))
+    if pre.neg and "negative-preconditions" not in vocabulary.requirements:
+        raise source.error(f"negative precondition in action {name} needs requirement :negative-preconditions "
+                           "in (:requirements ...)", source.find(_NEGATED_ATOM, at))
+    lift = _Lifter(vocabulary, frozenset(v for v, _ in params), source, at, f"action {name}")
+    return Schema(name, params, lift.atoms(pre.pos), lift.atoms(pre.neg), lift.atoms(effect.pos),
+                  lift.atoms(effect.neg), lift.pairs(pre.equal), lift.pairs(pre.unequal))
+
+
+_NEGATED_ATOM = r"\(\s*not\s*\(\s*(?!=)"
+
+
+def _parameters(action: Any, name: str, vocabulary: Vocabulary, source: Source) -> tuple[tuple[str, str], ...]:
+    """((?x, type), ...) in declaration order; InputError on a repeated variable."""
+    params = []
+    for v in action.parameters:
+        variable = f"?{_lower(v.name)}"
+        params.append((variable, _single_type(v, vocabulary.types, source, f"parameter {variable} of action {name}")))
+    if len({v for v, _ in params}) != len(params):
+        raise source.error(f"action {name} has a repeated parameter", source.find(section(f":action {name}")))
+    return tuple(params)
+
+
+def _check_effect(effect: Literals, place: Place) -> None:
+    if effect.equal or effect.unequal:
+        raise place.error(f"'(= ...)' in {place.where} is not allowed (effects add or delete atoms)", "=")
+
+
+@dataclass(frozen=True)
+class _Lifter:
+    """Turns pddl atoms of one action into Atoms over '?variables' and constants, checking declarations."""
+
+    vocabulary: Vocabulary
+    variables: frozenset[str]
+    source: Source
+    at: str
+    where: str
+
+    def term(self, term: Any) -> str:
+        if type(term).__name__ == "Variable":
+            name = f"?{_lower(term.name)}"
+            if name not in self.variables:
+                raise self.source.error(f"undeclared variable {name} in {self.where}",
+                                        self.source.find_token(name, self.at))
+            return name
+        name = _lower(term.name)
+        if name not in self.vocabulary.constants:
+            raise self.source.error(f"undefined constant {name} in {self.where}", self.source.find_token(name, self.at))
+        return name
+
+    def atom(self, predicate: Any) -> Atom:
+        args = tuple(self.term(t) for t in predicate.terms)
+        _check_signature(_lower(predicate.name), args, self.vocabulary, Place(self.source, self.where, self.at))
+        return Atom(_lower(predicate.name), args)
+
+    def atoms(self, predicates: Iterable[Any]) -> frozenset[Atom]:
+        return frozenset(self.atom(p) for p in predicates)
+
+    def pairs(self, equalities: Iterable[Any]) -> frozenset[tuple[str, str]]:
+        return frozenset((self.term(e.left), self.term(e.right)) for e in equalities)
+
+
+def _check_signature(name: str, args: tuple[str, ...], vocabulary: Vocabulary, place: Place) -> None:
+    """The predicate is declared and applied to as many arguments as declared."""
+    if name not in vocabulary.predicates:
+        known = ", ".join(sorted(vocabulary.predicates))
+        raise place.error(f"unknown predicate {name} in {place.where} (declared: {known})", name)
+    arity = len(vocabulary.predicates[name])
+    if len(args) != arity:
+        text = f"({' '.join((name, *args))})"
+        raise place.error(f"predicate {name} takes {arity} argument{'s' * (arity != 1)} "
+                          f"({', '.join(vocabulary.predicates[name]) or 'none'}), got {len(args)} "
+                          f"in {place.where}: {text}", name)
+
+
+def read_problem(
+    problem: Any, source: Source, vocabulary: Vocabulary, schemas: tuple[Schema, ...], prune_static: bool = True
+) -> Task:
+    """The ground Task of a parsed pddl Problem over a domain's vocabulary and schemas."""
+    _check_domain_name(problem, source, vocabulary)
+    _requirements(problem.requirements, source)
+    if problem.metric is not None:
+        raise source.error(f"(:metric ...) is not supported ({SUPPORTED_TEXT})", source.find_form(":metric"))
+    objects = _objects(problem.objects, vocabulary, source)
+    grounder = _Grounder(vocabulary, objects, source)
+    init = frozenset(grounder.fact(f) for f in problem.init)
+    goal_literals = conjunction(problem.goal, Place(source, "the goal", section(":goal")))
+    goal = grounder.goal(goal_literals)
+    actions = ground(schemas, objects, vocabulary.types, init, prune_static)
+    return Task(_lower(problem.name), vocabulary.name, tuple(sorted(objects.items())), actions, init, goal,
+                vocabulary.types)
+
+
+def _check_domain_name(problem: Any, source: Source, vocabulary: Vocabulary) -> None:
+    wanted = _lower(problem.domain_name)
+    if wanted != vocabulary.name:
+        raise source.error(f"problem is for domain {wanted}, but the domain file defines domain {vocabulary.name}",
+                           source.find_form(":domain"))
+
+
+def _objects(terms: Iterable[Any], vocabulary: Vocabulary, source: Source) -> dict[str, str]:
+    """Domain constants plus problem objects: {name: type}."""
+    objects = _typed_names(terms, vocabulary.types, source, "object")
+    for name in sorted(objects.keys() & vocabulary.constants.keys()):
+        raise source.error(f"object {name} is already a constant of domain {vocabulary.name}",
+                           source.find_token(name, section(":objects")))
+    return dict(sorted({**vocabulary.constants, **objects}.items()))
+
+
+@dataclass(frozen=True)
+class _Grounder:
+    """Turns pddl init facts and goal literals into ground Atoms, checking objects, arities and types."""
+
+    vocabulary: Vocabulary
+    objects: Mapping[str, str]
+    source: Source
+
+    def fact(self, formula: Any) -> Atom:
+        place = Place(self.source, "the initial state", section(":init"))
+        name = type(formula).__name__
+        if name == "Not":
+            raise place.error("negative literal in the initial state (:init lists the true atoms only)", "not")
+        if name != "Predicate":
+            raise place.error(f"numeric fluent in the initial state is not supported ({SUPPORTED_TEXT})", "=")
+        return self.atom(formula, place)
+
+    def goal(self, literals: Literals) -> Goal:
+        place = Place(self.source, "the goal", section(":goal"))
+        if literals.neg and "negative-preconditions" not in self.vocabulary.requirements:
+            raise self.source.error("negative goal needs requirement :negative-preconditions in the domain",
+                                    self.source.find(_NEGATED_ATOM, place.section))
+        return Goal(frozenset(self.atom(p, place) for p in literals.pos),
+                    frozenset(self.atom(p, place) for p in literals.neg))
+
+    def atom(self, predicate: Any, place: Place) -> Atom:
+        name = _lower(predicate.name)
+        args = tuple(self.argument(t, place) for t in predicate.terms)
+        _check_signature(name, args, self.vocabulary, place)
+        for i, (arg, wanted) in enumerate(zip(args, self.vocabulary.predicates[name]), 1):
+            if not self.vocabulary.types.is_subtype(self.objects[arg], wanted):
+                raise self.source.error(f"object {arg} has type {self.objects[arg]}, but argument {i} of {name} "
+                                        f"must be {wanted} (in {place.where})",
+                                        self.source.find_token(arg, place.section))
+        return Atom(name, args)
+
+    def argument(self, term: Any, place: Place) -> str:
+        name = _lower(term.name)
+        if type(term).__name__ == "Variable":
+            raise self.source.error(f"variable ?{name} in {place.where} (only objects are allowed)",
+                                    self.source.find_token(f"?{name}", place.section))
+        if name not in self.objects:
+            raise self.source.error(f"undefined object {name} in {place.where}",
+                                    self.source.find_token(name, place.section))
+        return name

@@ -1,0 +1,78 @@
+"""Reading a domain's `refinement.yaml` into a `Refinement`, checked against the domain."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from lgp.problem.yaml_file import YamlDoc
+from lgp.refine.declaration import (
+    GRASP_KINDS,
+    MEANINGS,
+    PLACEMENT_KINDS,
+    SWITCH_KINDS,
+    FluentDecl,
+    Refinement,
+    SwitchDecl,
+)
+
+ROLE_KEYS = ("robot", "object", "support")
+
+
+def read_refinement(path: str | Path, params: dict[str, tuple[str, ...]],
+                    arity: dict[str, int]) -> Refinement:
+    """Parse `path`; `params` are each action schema's parameter names, `arity` each predicate's."""
+    doc = YamlDoc(path)
+    actions = doc.data.get("actions") or {}
+    fluents = doc.data.get("fluents") or {}
+    if not isinstance(actions, dict) or not isinstance(fluents, dict):
+        raise doc.error("'actions' and 'fluents' must be mappings")
+    switches = {str(n): _switch(doc, str(n), e, params) for n, e in actions.items()}
+    decls = {str(p): _fluent(doc, str(p), e, arity) for p, e in fluents.items()}
+    tol = doc.data.get("stack_tolerance", 0.005)
+    return Refinement(switches, decls, float(tol))
+
+
+def _switch(doc: YamlDoc, name: str, entry: Any, params: dict[str, tuple[str, ...]]) -> SwitchDecl:
+    keys = ("actions", name)
+    if name not in params:
+        raise doc.error(f"the domain has no action {name!r} (actions: {', '.join(sorted(params))})", *keys)
+    if not isinstance(entry, dict):
+        raise doc.error("expected a mapping with 'switch', 'object', ...", *keys)
+    kind = entry.get("switch")
+    _one_of(doc, kind, SWITCH_KINDS, *keys, "switch")
+    for role in ROLE_KEYS:
+        if role in entry and entry[role] not in params[name]:
+            raise doc.error(f"{entry[role]!r} is not a parameter of {name} ({', '.join(params[name])})", *keys, role)
+    if "object" not in entry:
+        raise doc.error("missing 'object' (the parameter naming the object grasped or released)", *keys)
+    if kind == "release" and "support" not in entry:
+        raise doc.error("missing 'support' (the parameter naming where the object is placed)", *keys)
+    grasp = entry.get("grasp", "point")
+    placement = entry.get("placement", "region")
+    _one_of(doc, grasp, GRASP_KINDS, *keys, "grasp")
+    _one_of(doc, placement, PLACEMENT_KINDS, *keys, "placement")
+    return SwitchDecl(name, str(kind), entry["object"], entry.get("robot"), entry.get("support"),
+                      str(grasp), str(placement))
+
+
+def _fluent(doc: YamlDoc, predicate: str, entry: Any, arity: dict[str, int]) -> FluentDecl:
+    keys = ("fluents", predicate)
+    if predicate not in arity:
+        raise doc.error(f"the domain has no predicate {predicate!r} (predicates: {', '.join(sorted(arity))})", *keys)
+    meaning = entry if isinstance(entry, str) else (entry or {}).get("meaning")
+    _one_of(doc, meaning, tuple(MEANINGS), *keys)
+    roles = MEANINGS[str(meaning)]
+    if isinstance(entry, dict) and "args" in entry:
+        roles = tuple(entry["args"])
+    elif arity[predicate] == len(roles) - 1 and roles[0] == "robot":
+        roles = roles[1:]  # one robot: holding(b), handempty()
+    if len(roles) != arity[predicate] or not set(roles) <= set(MEANINGS[str(meaning)]):
+        raise doc.error(f"{predicate} has {arity[predicate]} arguments; give 'args' as roles from "
+                        f"{list(MEANINGS[str(meaning)])}", *keys)
+    return FluentDecl(predicate, str(meaning), roles)
+
+
+def _one_of(doc: YamlDoc, value: Any, valid: tuple[str, ...], *keys: str) -> None:
+    if value not in valid:
+        raise doc.error(f"{value!r} is not one of {', '.join(valid)}", *keys)

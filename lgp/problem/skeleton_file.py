@@ -1,0 +1,56 @@
+"""Skeleton files (`skeletons/*.yaml`): a grounded action sequence that can be solved directly.
+
+    problem: panda_tower3          # informative
+    skeleton:
+      - [pick, panda, b1, table]
+      - [place, panda, b1, table]
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import yaml
+
+from lgp.logic.skeletons import Skeleton
+from lgp.logic.strips import Action, states_along, validate_plan
+from lgp.problem.problem import Problem
+from lgp.problem.yaml_file import YamlDoc
+
+
+def read_skeleton(path: str | Path, problem: Problem) -> Skeleton:
+    """The skeleton in `path`, checked against the problem's domain, objects, preconditions and goal."""
+    doc = YamlDoc(path)
+    steps = doc.data.get("skeleton")
+    if not isinstance(steps, list) or not steps:
+        raise doc.error("expected a non-empty list of actions like [pick, r, box, table]", "skeleton")
+    actions = [_action(doc, problem, i, step) for i, step in enumerate(steps)]
+    check = validate_plan(problem.task, actions)
+    if not check.valid:
+        at = ("skeleton", check.step) if check.step is not None and check.step < len(actions) else ("skeleton",)
+        raise doc.error(check.reason, *at)
+    return Skeleton(tuple(actions), states_along(problem.task.init, actions))
+
+
+def _action(doc: YamlDoc, problem: Problem, i: int, step: object) -> Action:
+    if not isinstance(step, list) or not step or not all(isinstance(s, str) for s in step):
+        raise doc.error(f"expected [action, arg, ...] of names, got {step!r}", "skeleton", i)
+    name, *args = step
+    if name not in problem.params:
+        raise doc.error(f"the domain has no action {name!r} (actions: {', '.join(sorted(problem.params))})",
+                        "skeleton", i)
+    known = dict(problem.task.objects)
+    for a in args:
+        if a not in known:
+            raise doc.error(f"{a!r} is no object of the problem (objects: {', '.join(sorted(known))})", "skeleton", i)
+    if len(args) != len(problem.params[name]):
+        raise doc.error(f"{name} takes {len(problem.params[name])} arguments, got {len(args)}", "skeleton", i)
+    try:
+        return problem.task.action([name, *args])
+    except KeyError as e:
+        raise doc.error(f"{name}({','.join(args)}) is no ground action of the task: {e.args[0]}", "skeleton", i) from None
+
+
+def write_skeleton(path: str | Path, skeleton: Skeleton, problem: str) -> None:
+    data = {"problem": problem, "skeleton": [list(a.signature) for a in skeleton.actions]}
+    Path(path).write_text(yaml.safe_dump(data, default_flow_style=None, sort_keys=False))

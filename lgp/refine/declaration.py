@@ -1,0 +1,53 @@
+"""The refinement declaration of a domain (seed §4): per action schema, the mode switch its
+keyframe makes, and per predicate, its geometric meaning for the abstraction Φ(q).
+
+It is data (the domain's `refinement.yaml`), so a new domain needs no new code.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+#: mode switches an action can make at its keyframe
+SWITCH_KINDS = ("grasp", "release")
+#: how a gripper holds an object; `point` = the gripper point on the object's vertical axis
+GRASP_KINDS = ("point", "top", "side")
+#: how a released object rests; `stack` = centred on the box below within `stack_tolerance`
+PLACEMENT_KINDS = ("region", "stack")
+#: geometric meanings of predicates, with their argument roles in order
+MEANINGS: dict[str, tuple[str, ...]] = {
+    "on": ("object", "support"),
+    "holding": ("robot", "object"),
+    "handempty": ("robot",),
+}
+
+
+@dataclass(frozen=True)
+class SwitchDecl:
+    """Action schema `schema` makes a `kind` switch; roles name its parameters (`?b`)."""
+
+    schema: str
+    kind: str
+    object: str
+    robot: str | None = None
+    support: str | None = None
+    grasp: str = "point"
+    placement: str = "region"
+
+
+@dataclass(frozen=True)
+class FluentDecl:
+    """Predicate `predicate` means `meaning`; `roles[i]` is the role of its i-th argument."""
+
+    predicate: str
+    meaning: str
+    roles: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class Refinement:
+    """The whole declaration: switches by schema name, fluent meanings by predicate."""
+
+    switches: dict[str, SwitchDecl]
+    fluents: dict[str, FluentDecl]
+    stack_tolerance: float = 0.005

@@ -1,0 +1,113 @@
+"""Modes along a skeleton: which object rests on which support, which is held by which robot.
+
+Mode m_k holds after k actions; action a_k switches m_k to m_{k+1} at keyframe k+1. Both the
+trajectory program and the certificate read the collision rules from here, so they agree on
+what may touch: a held object never collides with the hand that holds it, a resting object
+never with its support, and a hand never with the object it approaches or leaves.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from lgp.logic.strips import Action, Atom, State
+from lgp.refine.declaration import Refinement
+
+
+@dataclass(frozen=True)
+class Switch:
+    """A ground mode switch: action `action` grasps or releases `object` at its keyframe."""
+
+    action: Action
+    kind: str
+    robot: str
+    object: str
+    support: str | None
+    grasp: str
+    placement: str
+
+
+@dataclass(frozen=True)
+class Mode:
+    """`held[b] = robot`, `resting[b] = support` (None: where the scene puts it)."""
+
+    held: tuple[tuple[str, str], ...]
+    resting: tuple[tuple[str, str | None], ...]
+
+    def holder(self, obj: str) -> str | None:
+        return dict(self.held).get(obj)
+
+    def support(self, obj: str) -> str | None:
+        return dict(self.resting).get(obj)
+
+    def is_held(self, obj: str) -> bool:
+        return obj in dict(self.held)
+
+
+def ground_switch(refinement: Refinement, action: Action, params: tuple[str, ...],
+                  default_robot: str) -> Switch | None:
+    """The switch `action` makes (None if its schema declares none); `params` are the schema's
+    parameter names, matched to `action.args` by position."""
+    decl = refinement.switches.get(action.name)
+    if decl is None:
+        return None
+    value = dict(zip(params, action.args))
+    robot = value[decl.robot] if decl.robot else default_robot
+    support = value[decl.support] if decl.support else None
+    return Switch(action, decl.kind, robot, value[decl.object], support, decl.grasp, decl.placement)
+
+
+def initial_mode(refinement: Refinement, s0: State, objects: list[str]) -> Mode:
+    """m_0 from s_0: every object rests; on its support where s_0 says `on(b, s)`."""
+    support: dict[str, str | None] = {b: None for b in objects}
+    for atom in s0:
+        role = fluent_roles(refinement, atom)
+        if role.get("meaning") == "on" and role.get("object") in support:
+            support[role["object"]] = role["support"]
+    return Mode((), tuple(sorted(support.items(), key=lambda kv: kv[0])))
+
+
+def fluent_roles(refinement: Refinement, atom: Atom) -> dict[str, str]:
+    """The geometric meaning of a fluent and its arguments by role ({} if it has none)."""
+    decl = refinement.fluents.get(atom.predicate)
+    if decl is None:
+        return {}
+    roles = dict(zip(decl.roles, atom.args))
+    roles["meaning"] = decl.meaning
+    return roles
+
+
+def next_mode(mode: Mode, switch: Switch | None) -> Mode:
+    """m_{k+1} = the switch applied to m_k."""
+    if switch is None:
+        return mode
+    held = dict(mode.held)
+    resting = dict(mode.resting)
+    if switch.kind == "grasp":
+        resting.pop(switch.object, None)
+        held[switch.object] = switch.robot
+    else:
+        held.pop(switch.object, None)
+        resting[switch.object] = switch.support
+    return Mode(tuple(sorted(held.items())), tuple(sorted(resting.items(), key=lambda kv: kv[0])))
+
+
+def mode_sequence(m0: Mode, switches: list[Switch | None]) -> list[Mode]:
+    """m_0 .. m_T."""
+    modes = [m0]
+    for sw in switches:
+        modes.append(next_mode(modes[-1], sw))
+    return modes
+
+
+def hand_exclusions(switches: list[Switch | None], modes: list[Mode], segment: int) -> set[tuple[str, str]]:
+    """(robot, object) pairs whose hand may touch the object during segment j = `segment`
+    (from keyframe j to j+1): while held, while approached for a grasp, while left after a release."""
+    out = {(r, b) for b, r in modes[segment].held}
+    ahead = switches[segment] if segment < len(switches) else None
+    if ahead is not None and ahead.kind == "grasp":
+        out.add((ahead.robot, ahead.object))
+    behind = switches[segment - 1] if segment >= 1 else None
+    if behind is not None and behind.kind == "release":
+        out.add((behind.robot, behind.object))
+    return out

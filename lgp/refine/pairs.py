@@ -1,0 +1,71 @@
+"""Which bodies must keep apart in a mode, and by how much [m].
+
+Rules (shared by the trajectory program and the certificate):
+- robot links keep `margin` from obstacles, objects, and other robots; a hand may touch the
+  object it approaches, holds, or has just released (`hand_excl`);
+- self-collision pairs of a robot (SRDF) keep 0;
+- an object never collides with what it rests on; it keeps `margin` from obstacles while
+  held, but only 0 from bodies that serve as supports (it must come down onto them);
+- two static bodies (obstacles, resting objects) are checked once per mode, at its keyframe.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from lgp.geometry.world import BodyRef, World
+from lgp.refine.modes import Mode
+
+
+@dataclass(frozen=True)
+class Pair:
+    """Bodies `a` and `b` must keep signed distance ≥ `margin`; `moving` if either can move."""
+
+    a: BodyRef
+    b: BodyRef
+    margin: float
+    moving: bool
+
+
+def mode_pairs(world: World, mode: Mode, hand_excl: set[tuple[str, str]], margin: float) -> list[Pair]:
+    """Every pair that must keep apart in `mode`, in a deterministic order."""
+    pairs = _robot_pairs(world, hand_excl, margin)
+    pairs += _object_pairs(world, mode, margin)
+    return pairs
+
+
+def _robot_pairs(world: World, hand_excl: set[tuple[str, str]], margin: float) -> list[Pair]:
+    pairs: list[Pair] = []
+    names = list(world.robots)
+    for r in names:
+        hand = world.hand(r)
+        for link in world.links(r):
+            pairs += [Pair(link, ("obstacle", o.name), margin, True) for o in world.scene.obstacles]
+            pairs += [Pair(link, ("object", b.name), margin, True) for b in world.scene.objects
+                      if not (link in hand and (r, b.name) in hand_excl)]
+        pairs += [Pair(a, b, 0.0, True) for a, b in world.self_pairs(r)]
+        for r2 in names[names.index(r) + 1:]:
+            pairs += [Pair(a, b, margin, True) for a in world.links(r) for b in world.links(r2)]
+    return pairs
+
+
+def _object_pairs(world: World, mode: Mode, margin: float) -> list[Pair]:
+    supports = {world.body_of_support(s.name) for s in world.scene.supports} - {None}
+    objects = [b.name for b in world.scene.objects]
+    pairs: list[Pair] = []
+    for i, b in enumerate(objects):
+        under = world.body_of_support(mode.support(b)) if not mode.is_held(b) else None
+        for o in world.scene.obstacles:
+            ref = ("obstacle", o.name)
+            if ref != under:
+                held_margin = 0.0 if ref in supports else margin
+                pairs.append(Pair(("object", b), ref, held_margin if mode.is_held(b) else 0.0, mode.is_held(b)))
+        for c in objects[i + 1:]:
+            if _rests_on(world, mode, b, c) or _rests_on(world, mode, c, b):
+                continue
+            pairs.append(Pair(("object", b), ("object", c), 0.0, mode.is_held(b) or mode.is_held(c)))
+    return pairs
+
+
+def _rests_on(world: World, mode: Mode, b: str, c: str) -> bool:
+    return not mode.is_held(b) and world.body_of_support(mode.support(b)) == ("object", c)

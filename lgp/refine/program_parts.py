@@ -1,0 +1,106 @@
+"""Pieces of the trajectory program: robot kinematics per check point and object poses per mode.
+
+Object b in mode m_j is either at rest, at a world pose P_b^j, or held by robot r with a
+relative pose T_b^j = G_r(q_k)⁻¹ P_b^{j−1} fixed at the grasp keyframe k, so that its pose
+at any point of the segment is G_r(q) T_b^j. At a release keyframe k, P_b^k = G_r(q_k) T_b^{k−1}.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+import casadi as ca
+import numpy as np
+
+from lgp.geometry.kinematics import Kinematics
+from lgp.geometry.pose import compose, inverse, pose_column, pose_from_column
+from lgp.geometry.world import World
+from lgp.refine.keyframes import Rows, grasp_rows, placement_rows, surface
+from lgp.refine.layout import CheckPoint, Layout
+from lgp.refine.modes import Mode, Switch
+
+
+def robot_fk_functions(world: World) -> dict[str, tuple[ca.Function, slice]]:
+    """Per robot: q_r -> 12 × (1 + G) pose columns [gripper, collision geometries...]."""
+    out = {}
+    for name, robot in world.robots.items():
+        kin = Kinematics(robot.model)
+        frames: list[int] = [robot.gripper_frame]
+        offsets: list[Any] = [None]
+        for g in robot.geometry.geometryObjects:
+            frames.append(int(g.parentFrame))
+            # a geometry placement is given in its parent joint's frame
+            offsets.append(robot.model.frames[g.parentFrame].placement.inverse() * g.placement)
+        out[name] = (kin.function(frames, offsets), world.q_slices[name])
+    return out
+
+
+class ObjectTrack:
+    """Pose expressions of every movable object in every mode."""
+
+    def __init__(self, world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None],
+                 gripper_column: Callable[[str, int], Any]):
+        self.world, self.layout, self.modes, self.switches = world, layout, modes, switches
+        self.gripper_column = gripper_column
+        self.objects = [b.name for b in world.scene.objects]
+        self.state: list[dict[str, tuple]] = [{b.name: ("rest", _column_of(b.pose)) for b in world.scene.objects}]
+        for k, sw in enumerate(switches, start=1):
+            self.state.append(self._after(self.state[-1], sw, layout.keyframe(k)))
+
+    def _after(self, before: dict[str, tuple], sw: Switch | None, point: int) -> dict[str, tuple]:
+        after = dict(before)
+        if sw is None:
+            return after
+        grip = pose_from_column(self.gripper_column(sw.robot, point))
+        prev = before[sw.object]
+        if sw.kind == "grasp":
+            after[sw.object] = ("held", sw.robot, pose_column(compose(inverse(grip), pose_from_column(prev[1]))))
+        else:
+            after[sw.object] = ("rest", pose_column(compose(grip, pose_from_column(prev[2]))))
+        return after
+
+    def column(self, obj: str, c: int, check: CheckPoint) -> Any:
+        """Pose column of `obj` at check point c (in the later mode at a keyframe)."""
+        st = self.state[check.segments[-1]][obj]
+        if st[0] == "rest":
+            return st[1]
+        return pose_column(compose(pose_from_column(self.gripper_column(st[1], c)), pose_from_column(st[2])))
+
+    def keyframe_rows(self) -> Rows:
+        """Grasp and placement constraints of every switch at its keyframe."""
+        rows: Rows = []
+        for k, sw in enumerate(self.switches, start=1):
+            if sw is None:
+                continue
+            name = f"k{k}.{sw.action}"
+            point = self.layout.keyframe(k)
+            body = self.world.scene.body(sw.object)
+            if sw.kind == "grasp":
+                grip = pose_from_column(self.gripper_column(sw.robot, point))
+                obj = pose_from_column(self.state[k - 1][sw.object][1])
+                rows += grasp_rows(name, sw.grasp, grip, body, obj)
+            else:
+                rows += self._placement(name, k, sw, body)
+        return rows
+
+    def _placement(self, name: str, k: int, sw: Switch, body: Any) -> Rows:
+        surf = surface(self.world.scene, sw.support or "")
+        frame: Any = (ca.DM.eye(3), ca.DM.zeros(3, 1))
+        if surf.body is not None:
+            st = self.state[k].get(surf.body)
+            frame = pose_from_column(st[1] if st else _column_of(self.world.scene.body(surf.body).pose))
+        obj = pose_from_column(self.state[k][sw.object][1])
+        return placement_rows(name, sw.placement, body, obj, frame, surf, 0.005)
+
+    def point_frames(self, points: int) -> list[Any]:
+        """Per object, the 12 × points matrix of its pose columns at the path points."""
+        out = []
+        for obj in self.objects:
+            cols = [self.column(obj, i, CheckPoint(i, 0.0, self.layout.segments_of_point(i))) for i in range(points)]
+            out.append(ca.horzcat(*cols))
+        return out
+
+
+def _column_of(h: np.ndarray) -> Any:
+    return ca.DM(pose_column((h[:3, :3], h[:3, 3])))

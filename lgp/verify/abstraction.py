@@ -1,0 +1,79 @@
+"""The abstraction Φ(q): the fluents that hold geometrically at a keyframe (seed §5).
+
+Computed with numpy from the keyframe's gripper poses and object frames (4x4, world, [m])
+and the claimed mode (which object is held by which robot); the claim itself is checked
+against the motion by `lgp.verify.motion`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from lgp.geometry.scene import Scene
+from lgp.logic.strips import Atom
+from lgp.refine.declaration import Refinement
+from lgp.refine.keyframes import surface
+from lgp.refine.modes import Mode
+
+
+@dataclass(frozen=True)
+class Tolerances:
+    """How far geometry may miss a fluent's definition [m, rad]."""
+
+    position: float = 1e-3
+    tilt: float = np.deg2rad(1.0)
+
+
+def rests_on(scene: Scene, frames: dict[str, np.ndarray], obj: str, support: str,
+             stack_tol: float, tol: Tolerances = Tolerances()) -> bool:
+    """Bottom face on the surface, upright, footprint inside its region (centred on a box)."""
+    surf = surface(scene, support)
+    frame = np.eye(4) if surf.body is None else frames.get(surf.body, _static(scene, surf.body))
+    local = np.linalg.inv(frame) @ frames[obj]
+    body = scene.body(obj)
+    if abs(local[2, 3] - body.half_height() - surf.height) > tol.position:
+        return False
+    if local[2, 2] < np.cos(tol.tilt):
+        return False
+    corners = body.footprint() @ local[:2, :2].T + local[:2, 3]
+    lo, hi = np.array(surf.region[:2]) - tol.position, np.array(surf.region[2:]) + tol.position
+    if not ((corners >= lo).all() and (corners <= hi).all()):
+        return False
+    centred = surf.body is None or surf.body not in frames or np.abs(local[:2, 3]).max() <= stack_tol + 1e-4
+    return bool(centred)
+
+
+def _static(scene: Scene, name: str) -> np.ndarray:
+    return scene.body(name).pose
+
+
+def grasped(scene: Scene, gripper: np.ndarray, frame: np.ndarray, obj: str, tol: Tolerances = Tolerances()) -> bool:
+    """The point grasp: gripper point on the object's vertical axis, inside it."""
+    o = frame[:3, :3].T @ (gripper[:3, 3] - frame[:3, 3])
+    h = scene.body(obj).half_height()
+    return bool(abs(o[0]) <= tol.position and abs(o[1]) <= tol.position and abs(o[2]) <= h + tol.position)
+
+
+def abstraction(scene: Scene, refinement: Refinement, mode: Mode, grippers: dict[str, np.ndarray],
+                frames: dict[str, np.ndarray], candidates: set[Atom]) -> set[Atom]:
+    """Φ(q) restricted to `candidates`: those of them that hold geometrically."""
+    return {a for a in candidates if holds(scene, refinement, mode, grippers, frames, a)}
+
+
+def holds(scene: Scene, refinement: Refinement, mode: Mode, grippers: dict[str, np.ndarray],
+          frames: dict[str, np.ndarray], atom: Atom) -> bool:
+    """Whether one fluent with a geometric meaning holds (True for fluents without one)."""
+    decl = refinement.fluents.get(atom.predicate)
+    if decl is None:
+        return True
+    role = dict(zip(decl.roles, atom.args))
+    robot = role.get("robot", next(iter(grippers)))
+    if decl.meaning == "handempty":
+        return all(r != robot for _, r in mode.held)
+    if decl.meaning == "holding":
+        b = role["object"]
+        return mode.holder(b) == robot and grasped(scene, grippers[robot], frames[b], b)
+    b, s = role["object"], role["support"]
+    return not mode.is_held(b) and rests_on(scene, frames, b, s, refinement.stack_tolerance)

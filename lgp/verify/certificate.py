@@ -1,0 +1,80 @@
+"""The certificate (seed §5): after solving, independently of the optimiser, check that
+s_k ⊆ Φ(q_k) at every keyframe, that objects move only as the modes allow, that the dense
+path is collision-free, and that every joint stays within its limits."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from lgp.geometry.world import World
+from lgp.logic.strips import State
+from lgp.refine.declaration import Refinement
+from lgp.refine.modes import Switch
+from lgp.refine.trajectory import Trajectory
+from lgp.verify.abstraction import holds
+from lgp.verify.motion import Poser, limits_ok, modes_ok, sweep
+
+
+@dataclass(frozen=True)
+class Check:
+    name: str
+    ok: bool
+    detail: str
+
+
+@dataclass(frozen=True)
+class Certificate:
+    """All checks; `ok` only if every one passed."""
+
+    checks: tuple[Check, ...]
+
+    @property
+    def ok(self) -> bool:
+        return all(c.ok for c in self.checks)
+
+    def failures(self) -> list[Check]:
+        return [c for c in self.checks if not c.ok]
+
+    def summary(self) -> str:
+        bad = self.failures()
+        return "holds" if not bad else "fails: " + "; ".join(f"{c.name}: {c.detail}" for c in bad)
+
+
+def keyframe_fluents(world: World, refinement: Refinement, traj: Trajectory, states: list[State]) -> Check:
+    """s_k ⊆ Φ(q_k) for the fluents with a geometric meaning, at every keyframe k."""
+    poser = Poser(world)
+    for k, (i, s) in enumerate(zip(traj.keyframes, states)):
+        poser.update(traj.q[i])
+        grippers = {r: poser.gripper(r) for r in world.robots}
+        frames = traj.frames_at(i)
+        missing = sorted(str(a) for a in s if not holds(world.scene, refinement, traj.modes[k], grippers, frames, a))
+        if missing:
+            return Check("fluents", False, f"keyframe {k}: {', '.join(missing)} not true geometrically")
+    return Check("fluents", True, f"s_k ⊆ Φ(q_k) at all {len(states)} keyframes")
+
+
+def certify(world: World, refinement: Refinement, traj: Trajectory, states: list[State],
+            switches: list[Switch | None]) -> Certificate:
+    """Run every check on a trajectory whose keyframes should realise `states`."""
+    checks = [keyframe_fluents(world, refinement, traj, states)]
+    checks.append(Check("modes", *modes_ok(world, traj)))
+    checks.append(Check("limits", *limits_ok(world, traj.q)))
+    sw = sweep(world, traj, switches)
+    detail = (f"min distance {sw.worst:.4f} m ({sw.where}) over {sw.samples} dense checks; "
+              f"robot–obstacle clearance {sw.clearance:.4f} m")
+    checks.append(Check("collisions", sw.ok, detail))
+    return Certificate(tuple(checks))
+
+
+def check_start(world: World, refinement: Refinement, traj: Trajectory, s0: State,
+                switches: list[Switch | None]) -> list[str]:
+    """Why the start cannot be refined (empty if it can): s_0 ⊄ Φ(q_0), or bodies that must
+    keep apart already touch. `traj` holds the start alone (one point, mode m_0)."""
+    from lgp.verify.motion import start_distances
+
+    problems = []
+    fl = keyframe_fluents(world, refinement, traj, [s0])
+    if not fl.ok:
+        problems.append(fl.detail.replace("keyframe 0: ", "start: "))
+    problems += start_distances(world, traj, switches)
+    return problems

@@ -1,0 +1,5 @@
+(define (problem box-to-shelf)
+  (:domain seed-lab)
+  (:objects r - robot box - movable table shelf - surface)
+  (:init (handempty r) (on box table))
+  (:goal (on box shelf)))
