@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from lgp.errors import InputError
 from lgp.logic.skeletons import Skeleton, skeletons
 from lgp.problem import Problem
 from lgp.refine.layout import Layout
@@ -50,8 +51,26 @@ class Solution:
     times: dict[str, float] = field(default_factory=dict)
 
 
+def check_start(problem: Problem) -> None:
+    """Refuse a start that is not what s_0 says (seed Problem 2): InputError naming the scene."""
+    from lgp.verify.certificate import check_start as start_problems
+
+    switches, modes = problem.modes(Skeleton((), (problem.task.init,)))
+    world = problem.world
+    frames = {b.name: b.pose[None] for b in world.scene.objects}
+    traj = Trajectory(np.zeros(1), world.q_start()[None], frames, [0], modes)
+    problems = start_problems(world, problem.refinement, traj, problem.task.init, switches)
+    if problems:
+        raise InputError(problem.scene.path, "; ".join(problems))
+
+
 def refine(problem: Problem, skeleton: Skeleton, options: SolveOptions = SolveOptions()) -> Solution:
     """Keyframes, then path, then certificate, for one skeleton."""
+    check_start(problem)
+    return _refine(problem, skeleton, options)
+
+
+def _refine(problem: Problem, skeleton: Skeleton, options: SolveOptions) -> Solution:
     t0 = time.perf_counter()
     switches, modes = problem.modes(skeleton)
     world = problem.world
@@ -141,6 +160,7 @@ def solve(problem: Problem, options: SolveOptions = SolveOptions(), skeleton: Sk
     """Refine skeletons shortest first (or the one given) until one is certified or the
     budget is spent; the certified ones are ranked by cost."""
     t0 = time.perf_counter()
+    check_start(problem)
     if skeleton is None and not problem.goal_reachable():
         return Result(problem.name, "unreachable", "the goal is symbolically unreachable from the initial state",
                       None, [], {"total_s": time.perf_counter() - t0})
@@ -151,7 +171,7 @@ def solve(problem: Problem, options: SolveOptions = SolveOptions(), skeleton: Sk
         if time.perf_counter() - t0 > options.budget_s or i >= options.max_skeletons:
             status = "budget"
             break
-        tried.append(refine(problem, sk, options))
+        tried.append(_refine(problem, sk, options))
         if tried[-1].status == "solved":
             break
     return _result(problem, tried, status, time.perf_counter() - t0)

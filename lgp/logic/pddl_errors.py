@@ -62,9 +62,10 @@ class Source:
             if anchor is None:
                 return None
             start, end = anchor.start(), self.extent(anchor.start())
-        return self._nth(pattern, start, end, nth)
+        return self.nth_line(pattern, start, end, nth)
 
-    def _nth(self, pattern: str, start: int, end: int, nth: int) -> int | None:
+    def nth_line(self, pattern: str, start: int, end: int, nth: int = 1) -> int | None:
+        """Line of the nth match of a regex in code[start:end]."""
         for i, match in enumerate(re.finditer(pattern, self.code[start:end], re.IGNORECASE), 1):
             if i == nth:
                 return self.line_at(start + match.start())
@@ -91,6 +92,11 @@ class Source:
         """Line of the first '(head ...' form, e.g. head 'or' or ':action pick'."""
         words = r"\s+".join(re.escape(w) for w in head.split())
         return self.find(rf"\(\s*{words}(?!{_NAME_CHAR})", after)
+
+    @property
+    def is_problem(self) -> bool:
+        """A problem file names its domain with '(:domain ...)'; a domain file does not."""
+        return self.find_form(":domain") is not None
 
     def error(self, message: str, line: int | None = None) -> InputError:
         return InputError(self.path, message, line)
@@ -171,7 +177,7 @@ def requirement_error(source: Source, requirement: str) -> InputError:
     if requirement not in SUPPORTED_REQUIREMENTS:
         return source.error(f"{construct} needs requirement :{requirement}, which is not supported "
                             f"({SUPPORTED_TEXT})", line)
-    if source.find_form(":domain") is not None:  # a problem file: the library never allows these in goals
+    if source.is_problem:  # the library never allows these in a problem's goal, whatever the requirements
         return source.error(f"{construct} is not supported in a problem's :goal", line)
     return source.error(f"{construct} needs requirement :{requirement} in (:requirements ...)", line)
 
@@ -222,5 +228,5 @@ def _repeated_line(source: Source, name: str) -> int | None:
         start = match.end() if match.group().startswith(":") else match.start()
         end = source.extent(start)
         if source.count(pattern, start, end) >= 2:
-            return source._nth(pattern, start, end, 2)
+            return source.nth_line(pattern, start, end, 2)
     return None

@@ -37,13 +37,21 @@ def load_task(domain_path: str | Path, problem_path: str | Path, *, prune_static
 
     prune_static=False keeps ground actions whose static preconditions are false in s_0 (never applicable).
     """
+    return load_task_and_domain(domain_path, problem_path, prune_static=prune_static)[0]
+
+
+def load_task_and_domain(
+    domain_path: str | Path, problem_path: str | Path, *, prune_static: bool = True
+) -> tuple[Task, Vocabulary, tuple[Schema, ...]]:
+    """load_task, plus the domain's vocabulary and lifted schemas (for layers that map names to geometry)."""
     from pddl import parse_domain, parse_problem
 
     domain_source, problem_source = Source.read(domain_path), Source.read(problem_path)
     domain = parse_with(parse_domain, domain_source)
     problem = parse_with(parse_problem, problem_source)
     vocabulary, schemas = read_domain(domain, domain_source)
-    return read_problem(problem, problem_source, vocabulary, schemas, prune_static=prune_static)
+    task = read_problem(problem, problem_source, vocabulary, schemas, prune_static=prune_static)
+    return task, vocabulary, schemas
 
 
 def read_domain(domain: Any, source: Source) -> tuple[Vocabulary, tuple[Schema, ...]]:

@@ -193,6 +193,12 @@ def _task_space(task: Task) -> _Space[State]:
     return _Space(task.init, expand, bound, lambda s: s, None)
 
 
+def _space(task: Task, max_states: int) -> _Space:
+    """The graph space if the reachable states fit in max_states, else the on-the-fly space."""
+    graph = StateGraph.build(task, max_states)
+    return _task_space(task) if graph.truncated else _graph_space(graph)
+
+
 def _of_length(space: _Space[Node], length: int) -> Iterator[Skeleton]:
     """Depth-first, in lexicographic signature order, all skeletons of exactly `length` actions.
 
@@ -238,8 +244,7 @@ def skeletons(
     Uses a StateGraph's exact goal distances; if it would exceed max_states states, falls back to
     iterative deepening without distances (same output, more search).
     """
-    graph = StateGraph.build(task, max_states)
-    space = _task_space(task) if graph.truncated else _graph_space(graph)
+    space = _space(task, max_states)
     first = space.bound(space.root)
     if first is None:
         return

@@ -163,8 +163,8 @@ class Task:
         return _ActionIndex.build(self.actions)
 
     @cached_property
-    def _by_signature(self) -> Mapping[tuple[str, ...], Action]:
-        return MappingProxyType({a.signature: a for a in self.actions})
+    def _by_signature(self) -> dict[tuple[str, ...], Action]:
+        return {a.signature: a for a in self.actions}
 
     @property
     def object_types(self) -> Mapping[str, str]:

@@ -58,6 +58,8 @@ def _switch(doc: YamlDoc, name: str, entry: Any, params: dict[str, tuple[str, ..
 
 def _fluent(doc: YamlDoc, predicate: str, entry: Any, arity: dict[str, int]) -> FluentDecl:
     keys = ("fluents", predicate)
+    if predicate in ("True", "False"):
+        raise doc.error("YAML reads unquoted on/off/yes/no as booleans: quote the predicate name (\"on\")", "fluents")
     if predicate not in arity:
         raise doc.error(f"the domain has no predicate {predicate!r} (predicates: {', '.join(sorted(arity))})", *keys)
     meaning = entry if isinstance(entry, str) else (entry or {}).get("meaning")

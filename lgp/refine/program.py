@@ -113,7 +113,7 @@ def build_program(world: World, layout: Layout, modes: list[Mode], switches: lis
     keep = _add_collisions(b)
     g, lbg, ubg, blocks, infeasible = _stack_rows(b)
     lbx, ubx = _bounds(world, layout)
-    frames = ca.Function("frames", [b.x], [b.tracks.point_frames(layout.points)])
+    frames = ca.Function("frames", [b.x], b.tracks.point_frames(layout.points))
     start = np.tile(world.q_start(), layout.points) if x0 is None else x0
     return Program(layout, b.nq, b.x, b.cost(), g, lbg, ubg, lbx, ubx, start, blocks, modes, switches,
                    frames, b.tracks.objects, infeasible, keep)

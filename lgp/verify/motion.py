@@ -105,7 +105,7 @@ def sweep(world: World, traj: Trajectory, switches: list[Switch | None],
                 if p.a[0] == "link" and p.b[0] == "obstacle":
                     clearance = min(clearance, d)
                 if d < worst:
-                    worst, where = d, f"{_name(p.a)}–{_name(p.b)} at point {i}+{s}/{steps}"
+                    worst, where = d, f"{_name(world, p.a)}–{_name(world, p.b)} at point {i}+{s}/{steps}"
     ok = worst >= -contact_tol
     return SweepResult(bool(ok), float(worst), where, n, float(clearance))
 
@@ -137,8 +137,10 @@ def _distance(world: World, poser: Poser, traj: Trajectory, i: int, rel: dict[st
     return float(sample.d)
 
 
-def _name(ref: BodyRef) -> str:
-    return f"{ref[1]}/link{ref[2]}" if ref[0] == "link" else str(ref[1])
+def _name(world: World, ref: BodyRef) -> str:
+    if ref[0] == "link":
+        return f"{ref[1]}/{world.robots[ref[1]].geometry.geometryObjects[ref[2]].name}"
+    return str(ref[1])
 
 
 def start_distances(world: World, traj: Trajectory, switches: list[Switch | None], tol: float = 1e-4) -> list[str]:
@@ -149,5 +151,5 @@ def start_distances(world: World, traj: Trajectory, switches: list[Switch | None
     for p in _pairs(world, traj, switches, 0):
         d = _distance(world, poser, traj, 0, rel, p)
         if d < -tol:
-            out.append(f"start in collision: {_name(p.a)} and {_name(p.b)} penetrate by {-d:.4f} m")
+            out.append(f"start in collision: {_name(world, p.a)} and {_name(world, p.b)} penetrate by {-d:.4f} m")
     return out

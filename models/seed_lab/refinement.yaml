@@ -4,6 +4,6 @@ actions:
   place: {switch: release, robot: "?r", object: "?b", support: "?s", placement: region}
 # What the predicates mean geometrically, for the certificate s_k ⊆ Φ(q_k).
 fluents:
-  on: on                # on(object, support): resting on the support, inside its region
+  "on": "on"            # on(object, support): resting on the support, inside its region
   holding: holding      # holding(robot, object): moving rigidly with the robot's gripper
   handempty: handempty  # handempty(robot): the robot's gripper holds nothing

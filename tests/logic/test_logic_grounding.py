@@ -91,13 +91,11 @@ def test_reach_static_pruning_and_constants(reach: Task) -> None:
 def test_pruning_changes_neither_the_state_graph_nor_the_skeletons(model: str, model_paths, request) -> None:
     task = request.getfixturevalue(model)
     everything = load_task(*model_paths[model], prune_static=False)
+    if model == "reach":
+        assert signatures(everything.actions) == [
+            "drive(r,home,kitchen)", "drive(r,home,lab)", "drive(r,kitchen,home)", "drive(r,kitchen,lab)",
+            "drive(r,lab,home)", "drive(r,lab,kitchen)", "return(r,home)", "return(r,kitchen)", "return(r,lab)"]
     assert set(task.actions) <= set(everything.actions)
     assert set(StateGraph.build(everything).states) == set(StateGraph.build(task).states)
     assert [str(s) for s in skeletons(everything)] == [str(s) for s in skeletons(task)]
 
-
-def test_reach_unpruned_has_the_never_applicable_actions(model_paths) -> None:
-    everything = load_task(*model_paths["reach"], prune_static=False)
-    assert signatures(everything.actions) == [
-        "drive(r,home,kitchen)", "drive(r,home,lab)", "drive(r,kitchen,home)", "drive(r,kitchen,lab)",
-        "drive(r,lab,home)", "drive(r,lab,kitchen)", "return(r,home)", "return(r,kitchen)", "return(r,lab)"]

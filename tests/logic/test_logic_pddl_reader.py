@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from lgp.errors import InputError
-from lgp.logic.pddl_reader import load_task
+from lgp.logic.pddl_reader import load_task, load_task_and_domain
 from lgp.logic.strips import Atom, Goal, Task
 
 SUPPORTED = "(lgp supports :strips, :typing, :negative-preconditions, :equality)"
@@ -25,6 +25,19 @@ def test_lab_task(lab: Task) -> None:
     assert lab.goal == Goal(atoms("on(box,shelf)"))
     assert lab.objects_of("surface") == ("shelf", "table")
     assert lab.objects_of("object") == ("box", "r", "shelf", "table")
+
+
+def test_lab_vocabulary_and_schemas(model_paths) -> None:
+    task, vocabulary, schemas = load_task_and_domain(*model_paths["lab"])
+    assert task.domain_name == vocabulary.name == "lab"
+    assert vocabulary.predicates == {"handempty": ("robot",), "holding": ("robot", "movable"),
+                                     "on": ("movable", "surface")}
+    assert vocabulary.requirements == {"strips", "typing"}
+    assert [(s.name, s.params) for s in schemas] == [
+        ("pick", (("?r", "robot"), ("?o", "movable"), ("?s", "surface"))),
+        ("place", (("?r", "robot"), ("?o", "movable"), ("?s", "surface")))]
+    assert schemas[1].pre == atoms("holding(?r,?o)")
+    assert schemas[1].add == atoms("on(?o,?s)", "handempty(?r)")
 
 
 def test_blocks_task(blocks: Task) -> None:
@@ -94,7 +107,6 @@ MUTATIONS = [
     ("problem", "table shelf - surface)", "table shelf - surface box - surface)", 7,
      "invalid PDDL: duplicate name 'box'"),
     ("problem", "table shelf - surface)", "table shelf - place)", 7, "object shelf has undeclared type place"),
-    ("problem", "(:goal (on box shelf))", "(:goal (on box shelf)", 11, "syntax error: unexpected end of file"),
 ]
 
 

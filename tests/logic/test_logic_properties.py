@@ -12,7 +12,7 @@ from lgp.logic.strips import Action, Atom, Goal, State, Task, successor, validat
 
 ATOMS = [Atom("p", (str(i),)) for i in range(4)] + [Atom("q", ())]
 atom_sets = st.frozensets(st.sampled_from(ATOMS), max_size=3)
-SETTINGS = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+SETTINGS = settings(max_examples=60, deadline=None, database=None, suppress_health_check=[HealthCheck.too_slow])
 
 
 @st.composite
