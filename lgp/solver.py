@@ -9,7 +9,7 @@ cost, within a time budget.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -34,6 +34,7 @@ class SolveOptions:
     max_skeletons: int = 50
     seed: int = 0
     nlp: NlpOptions = NlpOptions()
+    path_hessian: str = "linear-distances"  # building the exact one costs seconds on long paths
 
 
 @dataclass
@@ -88,7 +89,7 @@ def _refine(problem: Problem, skeleton: Skeleton, options: SolveOptions) -> Solu
     layout = Layout(len(skeleton), opts.steps, opts.substeps)
     path_prog = build_program(world, layout, modes, switches)
     path_prog.x0 = _perturbed(path_prog, _interpolate(key_prog.q_of(key.x), opts.steps), rng)
-    path = _stage(path_prog, options)
+    path = _stage(path_prog, options, options.path_hessian)
     sol.stages["path"] = path
     sol.times["path_s"] = time.perf_counter() - t1
     if not path.success:
@@ -97,8 +98,9 @@ def _refine(problem: Problem, skeleton: Skeleton, options: SolveOptions) -> Solu
     return _certified(problem, sol, path_prog, path, modes, switches, time.perf_counter())
 
 
-def _stage(program: Program, options: SolveOptions) -> NlpResult:
-    return solve_program(program, options.nlp)
+def _stage(program: Program, options: SolveOptions, hessian: str | None = None) -> NlpResult:
+    nlp = options.nlp if hessian is None else replace(options.nlp, hessian=hessian)
+    return solve_program(program, nlp)
 
 
 def _certified(problem: Problem, sol: Solution, prog: Program, res: NlpResult, modes: list[Mode],

@@ -77,6 +77,11 @@ class Robot:
         return self.spec.name
 
     @property
+    def max_open(self) -> float:
+        """Widest finger opening [m] (infinite for a gripper without fingers, e.g. suction)."""
+        return float(sum(self.upper[i] for i in self.finger_idx)) if self.finger_idx else float("inf")
+
+    @property
     def nq(self) -> int:
         return int(self.model.nq)  # type: ignore[attr-defined]
 
@@ -101,6 +106,8 @@ def load_robot(spec: RobotSpec) -> Robot:
         raise RobotError(f"robot {spec.name}: URDF {urdf} not found")
     model = pin.buildModelFromUrdf(urdf)
     _apply_base(model, pin.SE3(spec.base[:3, :3], spec.base[:3, 3]))
+    if spec.tool is not None:
+        _add_tool(model, spec)
     geom = collision_model(model, urdf, srdf, [str(robots_share_dir()), str(Path(urdf).parent)])
     gripper = _gripper_frame(model, spec)
     q_start = _start(model, spec, srdf)
@@ -118,6 +125,19 @@ def _apply_base(model, base) -> None:  # type: ignore[no-untyped-def]
     for f in model.frames:
         if f.parentJoint == 0 and f.name != "universe":
             f.placement = base * f.placement
+
+
+def _add_tool(model, spec: RobotSpec) -> None:  # type: ignore[no-untyped-def]
+    """A frame `spec.gripper` at pose `spec.tool` in frame `spec.tool_parent`."""
+    import pinocchio as pin
+
+    parent = str(spec.tool_parent)
+    if not model.existFrame(parent):
+        frames = ", ".join(f.name for f in model.frames if f.name != "universe")
+        raise RobotError(f"robot {spec.name}: unknown tool parent frame {parent!r}; frames: {frames}")
+    pf = model.frames[model.getFrameId(parent)]
+    placement = pf.placement * pin.SE3(spec.tool[:3, :3], spec.tool[:3, 3])  # type: ignore[index]
+    model.addFrame(pin.Frame(spec.gripper, pf.parentJoint, model.getFrameId(parent), placement, pin.FrameType.OP_FRAME))
 
 
 def _gripper_frame(model, spec: RobotSpec) -> int:  # type: ignore[no-untyped-def]

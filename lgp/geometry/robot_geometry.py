@@ -16,11 +16,49 @@ def collision_model(model, urdf: str, srdf: str | None, package_dirs: list[str])
     for g in geom.geometryObjects:
         if "BVH" in type(g.geometry).__name__:
             g.geometry = convex_hull(g.geometry)
+    geom = _merge_per_frame(geom)
     geom.addAllCollisionPairs()
     if srdf and os.path.isfile(srdf):
         pin.removeCollisionPairs(model, geom, srdf)
     _remove_same_or_adjacent(model, geom)
     return geom
+
+
+def _merge_per_frame(geom):  # type: ignore[no-untyped-def]
+    """One convex hull per link frame: several primitives on one link (the Panda's finger pads
+    are four boxes each) become the hull of their corners, which cuts distance pairs 4x."""
+    import coal
+    import numpy as np
+    import pinocchio as pin
+
+    groups: dict[int, list] = {}
+    for g in geom.geometryObjects:
+        groups.setdefault(g.parentFrame, []).append(g)
+    merged = pin.GeometryModel()
+    for objs in groups.values():
+        if len(objs) == 1:
+            merged.addGeometryObject(objs[0])
+            continue
+        points = np.vstack([_corners(g) for g in objs])
+        hull = coal.Convex.convexHull([p for p in points], False, "Qt")
+        first = objs[0]
+        merged.addGeometryObject(pin.GeometryObject(first.name.rsplit("_", 1)[0], first.parentJoint,
+                                                    first.parentFrame, pin.SE3.Identity(), hull))
+    return merged
+
+
+def _corners(g):  # type: ignore[no-untyped-def]
+    """Points spanning a geometry, in its parent joint's frame."""
+    import itertools
+
+    import numpy as np
+
+    shape = g.geometry
+    if hasattr(shape, "halfSide"):
+        local = np.array(list(itertools.product(*[(-h, h) for h in shape.halfSide])))
+    else:
+        local = np.array(shape.points())
+    return local @ np.array(g.placement.rotation).T + np.array(g.placement.translation)
 
 
 def _remove_same_or_adjacent(model, geom) -> None:  # type: ignore[no-untyped-def]

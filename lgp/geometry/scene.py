@@ -66,7 +66,9 @@ class RobotSpec:
     gripper: str
     fingers: tuple[str, ...] = ()
     gripper_links: tuple[str, ...] | None = None
+    tool_parent: str | None = None  # with `tool`: a frame `gripper` is added there
     tool: np.ndarray | None = field(default=None, compare=False)
+    grasp_depth: float | None = None  # gripper frame below the grasped face [m]; None: centre
 
 
 @dataclass(frozen=True)

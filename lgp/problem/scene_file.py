@@ -113,9 +113,23 @@ def _robot(doc: YamlDoc, name: str, entry: dict) -> RobotSpec:
     if not isinstance(gripper, str):
         raise doc.error("missing 'gripper' (the frame that grasps)", *keys)
     base = pose_matrix(_numbers(doc, entry.get("base", [0, 0, 0]), (3, 7), *keys, "base"))
+    tool, parent = _tool(doc, entry.get("tool"), keys)
+    depth = entry.get("grasp_depth")
+    if depth is not None and not isinstance(depth, (int, float)):
+        raise doc.error("expected a number [m]", *keys, "grasp_depth")
     return RobotSpec(name, str(model or urdf), urdf, srdf, base, _start(doc, entry.get("start"), keys),
                      gripper, tuple(entry.get("fingers", ())),
-                     tuple(entry["hand"]) if "hand" in entry else None)
+                     tuple(entry["hand"]) if "hand" in entry else None, parent, tool,
+                     None if depth is None else float(depth))
+
+
+def _tool(doc: YamlDoc, tool: Any, keys: tuple[str, ...]) -> tuple[np.ndarray | None, str | None]:
+    """`tool: {parent: FRAME, pose: [...]}` adds the gripper frame to the robot."""
+    if tool is None:
+        return None, None
+    if not isinstance(tool, dict) or not isinstance(tool.get("parent"), str):
+        raise doc.error("expected {parent: FRAME, pose: [x, y, z(, qx, qy, qz, qw)]}", *keys, "tool")
+    return pose_matrix(_numbers(doc, tool.get("pose", [0, 0, 0]), (3, 7), *keys, "tool", "pose")), tool["parent"]
 
 
 def _start(doc: YamlDoc, start: Any, keys: tuple[str, ...]) -> tuple[float, ...] | dict[str, float] | None:

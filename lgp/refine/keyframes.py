@@ -40,13 +40,88 @@ def surface(scene: Scene, support: str) -> Surface:
     return Surface((x0, y0, x1, y1), body.half_height(), support)
 
 
-def grasp_rows(name: str, kind: str, gripper: Pose, obj: Body, obj_pose: Pose) -> Rows:
-    """`point` grasp: the gripper point on the object's vertical axis, inside the object:
-    o = R_bᵀ (p_g − p_b), o_x = o_y = 0, |o_z| ≤ half height."""
+@dataclass(frozen=True)
+class Hand:
+    """What a grasp needs to know of a gripper: how far below the grasped face its frame sits
+    (`depth` [m], None = at the object's centre) and its widest opening `max_open` [m]."""
+
+    depth: float | None = None
+    max_open: float = float("inf")
+
+
+def grasp_residuals(kind: str, r_rel: Any, p_rel: Any, obj: Body, hand: Hand) -> Rows:
+    """The grasp relation of gripper and object as rows `(name, value, lb, ub)`, in the object
+    frame: r_rel = R_bᵀ R_g, p_rel = R_bᵀ (p_g − p_b). Works on casadi and numpy alike.
+
+    point: the gripper point on the object's vertical axis, inside it.
+    top:   gripper z down along −z_b, its frame `depth` below the top face on the axis,
+           fingers (closing along y_g) across the x or the y faces, whichever fit.
+    side:  gripper z horizontal along a face normal, x_g vertical, frame at the centre height
+           `depth` inside the face; fingers across the horizontal faces.
+    """
+    cat = _cat(p_rel)
+    if kind == "point":
+        h = obj.half_height()
+        return [("grasp_point", p_rel, np.array([0.0, 0.0, -h]), np.array([0.0, 0.0, h]))]
+    sx, sy = _extents(obj)
+    if kind == "top":
+        h = obj.half_height()
+        offset = 0.0 if hand.depth is None else h - hand.depth
+        return [("grasp_down", cat(r_rel[0, 2], r_rel[1, 2], r_rel[2, 2]), np.array([0, 0, -1.0]), np.array([0, 0, -0.5])),
+                ("grasp_at", p_rel - _vec(cat, 0.0, 0.0, offset), np.zeros(3), np.zeros(3))] + \
+            _finger_rows(cat, r_rel[0, 1], r_rel[1, 1], sx, sy, hand.max_open)
+    a0, a1 = r_rel[0, 2], r_rel[1, 2]  # approach direction z_g in the object frame
+    half = a0 * a0 * sx / 2 + a1 * a1 * sy / 2
+    inside = 0.0 if hand.depth is None else half - hand.depth
+    # the fingers close across the narrower horizontal extent: approach along the wider one
+    face = a0 * a1 if sx == sy else (a0 if sx < sy else a1)
+    return [("grasp_level", cat(r_rel[2, 2], r_rel[2, 1]), np.zeros(2), np.zeros(2)),
+            ("grasp_face", cat(face), np.zeros(1), np.zeros(1)),
+            ("grasp_at", p_rel + inside * r_rel[:, 2], np.zeros(3), np.zeros(3))] + \
+        _fit_rows(cat, a0, sx, sy, hand.max_open)
+
+
+def grip_width(obj: Body) -> float:
+    """The finger opening that holds `obj` [m]: its narrower horizontal extent."""
+    return min(_extents(obj))
+
+
+def _fit_rows(cat: Any, any_entry: Any, sx: float, sy: float, max_open: float) -> Rows:
+    """A row nothing can change that fails when the object is wider than the hand opens."""
+    if min(sx, sy) <= max_open:
+        return []
+    return [("fingers_fit", cat(min(sx, sy) + 0.0 * any_entry), np.zeros(1), np.array([max_open]))]
+
+
+def _finger_rows(cat: Any, yx: Any, yy: Any, sx: float, sy: float, max_open: float) -> Rows:
+    """The closing axis y_g = (yx, yy, ·) (object frame) spans the narrower extent, either if equal."""
+    if sx == sy:
+        return [("grasp_faces", cat(yx * yy), np.zeros(1), np.zeros(1))] + _fit_rows(cat, yx, sx, sy, max_open)
+    along_x = sx < sy  # closing along x_b: y_g ⟂ y_b
+    return [("grasp_faces", cat(yy if along_x else yx), np.zeros(1), np.zeros(1))] + _fit_rows(cat, yx, sx, sy, max_open)
+
+
+def _extents(obj: Body) -> tuple[float, float]:
+    if obj.shape == "box":
+        return obj.size[0], obj.size[1]
+    return 2 * obj.size[0], 2 * obj.size[0]
+
+
+def _cat(like: Any) -> Any:
+    if isinstance(like, np.ndarray):
+        return lambda *v: np.array([float(np.asarray(x).ravel()[0]) for x in v])
+    return ca.vertcat
+
+
+def _vec(cat: Any, *v: float) -> Any:
+    return cat(*v) if cat is ca.vertcat else np.array(v)
+
+
+def grasp_rows(name: str, kind: str, gripper: Pose, obj: Body, obj_pose: Pose, hand: Hand) -> Rows:
+    """Grasp rows of a keyframe, on world poses of the gripper and the object."""
     r_b, p_b = obj_pose
-    o = r_b.T @ (gripper[1] - p_b)
-    h = obj.half_height()
-    return [(f"{name}.grasp_point", o, np.array([0.0, 0.0, -h]), np.array([0.0, 0.0, h]))]
+    r_rel, p_rel = r_b.T @ gripper[0], r_b.T @ (gripper[1] - p_b)
+    return [(f"{name}.{n}", v, lo, hi) for n, v, lo, hi in grasp_residuals(kind, r_rel, p_rel, obj, hand)]
 
 
 def placement_rows(name: str, kind: str, obj: Body, obj_pose: Pose, frame: Pose, surf: Surface,
@@ -56,7 +131,7 @@ def placement_rows(name: str, kind: str, obj: Body, obj_pose: Pose, frame: Pose,
     r_l, p_l = compose((frame[0].T, -(frame[0].T @ frame[1])), obj_pose)
     rows: Rows = [
         (f"{name}.on_surface", p_l[2] - obj.half_height() - surf.height, np.zeros(1), np.zeros(1)),
-        (f"{name}.upright", ca.vertcat(r_l[0, 2], r_l[1, 2]), np.zeros(2), np.zeros(2)),
+        (f"{name}.upright", ca.vertcat(r_l[0, 2], r_l[1, 2], r_l[2, 2]), np.array([0, 0, 0.5]), np.array([0, 0, 1.0])),
     ]
     if kind == "stack":
         tol = np.full(2, stack_tol)

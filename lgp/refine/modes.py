@@ -29,10 +29,15 @@ class Switch:
 
 @dataclass(frozen=True)
 class Mode:
-    """`held[b] = robot`, `resting[b] = support` (None: where the scene puts it)."""
+    """`held[b] = robot`, `resting[b] = support` (None: where the scene puts it),
+    `grasps[b]` = how a held object is held (a grasp kind of the declaration)."""
 
     held: tuple[tuple[str, str], ...]
     resting: tuple[tuple[str, str | None], ...]
+    grasps: tuple[tuple[str, str], ...] = ()
+
+    def grasp(self, obj: str) -> str:
+        return dict(self.grasps).get(obj, "point")
 
     def holder(self, obj: str) -> str | None:
         return dict(self.held).get(obj)
@@ -81,15 +86,17 @@ def next_mode(mode: Mode, switch: Switch | None) -> Mode:
     """m_{k+1} = the switch applied to m_k."""
     if switch is None:
         return mode
-    held = dict(mode.held)
-    resting = dict(mode.resting)
+    held, resting, grasps = dict(mode.held), dict(mode.resting), dict(mode.grasps)
     if switch.kind == "grasp":
         resting.pop(switch.object, None)
         held[switch.object] = switch.robot
+        grasps[switch.object] = switch.grasp
     else:
         held.pop(switch.object, None)
+        grasps.pop(switch.object, None)
         resting[switch.object] = switch.support
-    return Mode(tuple(sorted(held.items())), tuple(sorted(resting.items(), key=lambda kv: kv[0])))
+    return Mode(tuple(sorted(held.items())), tuple(sorted(resting.items(), key=lambda kv: kv[0])),
+                tuple(sorted(grasps.items())))
 
 
 def mode_sequence(m0: Mode, switches: list[Switch | None]) -> list[Mode]:

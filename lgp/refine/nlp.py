@@ -18,7 +18,7 @@ class NlpOptions:
     max_iter: int = 300
     tol: float = 1e-6
     constr_tol: float = 1e-6
-    hessian: str = "exact"  # or "limited-memory"
+    hessian: str = "exact"  # exact | linear-distances (distance rows' curvature dropped) | limited-memory
     print_level: int = 0
 
 
@@ -53,7 +53,10 @@ def solve_program(program: Program, options: NlpOptions = NlpOptions()) -> NlpRe
     if program.infeasible:
         return NlpResult(False, "structurally infeasible: " + program.infeasible[0], 0, float("nan"),
                          float("inf"), program.infeasible[0].split(":")[0], 0.0, program.x0)
-    solver = ca.nlpsol("refine", "ipopt", {"x": program.x, "f": program.f, "g": program.g}, _ipopt_opts(options))
+    opts = _ipopt_opts(options)
+    if options.hessian == "linear-distances":
+        opts["hess_lag"] = hessian_of_lagrangian(program)
+    solver = ca.nlpsol("refine", "ipopt", {"x": program.x, "f": program.f, "g": program.g}, opts)
     out = solver(x0=program.x0, lbx=program.lbx, ubx=program.ubx, lbg=program.lbg, ubg=program.ubg)
     stats = solver.stats()
     x = np.array(out["x"]).ravel()
@@ -61,6 +64,38 @@ def solve_program(program: Program, options: NlpOptions = NlpOptions()) -> NlpRe
     ok = bool(stats["success"]) and viol <= 10 * options.constr_tol
     return NlpResult(ok, str(stats["return_status"]), int(stats["iter_count"]), float(out["f"]),
                      viol, worst, time.perf_counter() - t0, x)
+
+
+def hessian_of_lagrangian(program: Program) -> ca.Function:
+    """triu ∇²(σ f + Σ λ_i g_i), with each signed distance taken as linear in the poses of its
+    two bodies (d ≈ d₀ + ∂d/∂P ΔP, the envelope theorem's gradient) but the curvature of the
+    poses in q kept: ∇² λ_d d(P(x)) ≈ ∇²_x (W · P(x)), W = (∂d/∂P)ᵀ λ_d held fixed. Each part
+    is differentiated on its own small graph, which builds in milliseconds, not seconds."""
+    x = program.x
+    lam_f = ca.MX.sym("lam_f")
+    lam_g = ca.MX.sym("lam_g", program.g.shape[0])
+    n = 0 if program.curved is None else program.curved.shape[0]
+    lagrangian = lam_f * program.f + (ca.dot(lam_g[:n], program.curved) if n else 0)
+    h = ca.hessian(lagrangian, x)[0]
+    if program.poses is not None:
+        h += _distance_curvature(program, x, lam_g[n:])
+    return ca.Function("hess_lag", [x, ca.MX.sym("p", 0), lam_f, lam_g], [ca.triu(h)],
+                       ["x", "p", "lam_f", "lam_g"], ["triu_hess_gamma_x_x"])
+
+
+def _distance_curvature(program: Program, x: ca.MX, lam_d: ca.MX) -> ca.MX:
+    pa, pb = program.poses  # type: ignore[misc]
+    m = pa.shape[1]
+    wa, wb = ca.MX.sym("wa", 12, m), ca.MX.sym("wb", 12, m)
+    h_phi = ca.Function("h_phi", [x, wa, wb], [ca.hessian(ca.dot(wa, pa) + ca.dot(wb, pb), x)[0]])
+    sa, sb, lam = ca.MX.sym("sa", 12, m), ca.MX.sym("sb", 12, m), ca.MX.sym("lam", m)
+    dist = program.keep[0]
+    weighted = ca.dot(lam, dist(sa, sb).T)
+    weights = ca.Function("weights", [sa, sb, lam], [ca.gradient(weighted, sa), ca.gradient(weighted, sb)])
+    poses = ca.Function("poses", [x], [pa, pb])
+    xa, xb = poses(x)
+    w_a, w_b = weights(xa, xb, lam_d)
+    return h_phi(x, w_a, w_b)
 
 
 def _ipopt_opts(options: NlpOptions) -> dict:
@@ -71,6 +106,6 @@ def _ipopt_opts(options: NlpOptions) -> dict:
         "ipopt.max_iter": options.max_iter,
         "ipopt.tol": options.tol,
         "ipopt.constr_viol_tol": options.constr_tol,
-        "ipopt.hessian_approximation": options.hessian,
+        "ipopt.hessian_approximation": "limited-memory" if options.hessian == "limited-memory" else "exact",
         "ipopt.mu_strategy": "adaptive",
     }

@@ -21,10 +21,11 @@ import numpy as np
 
 from lgp.geometry.pose import pose_column
 from lgp.geometry.world import World
+from lgp.refine.keyframes import grip_width
 from lgp.refine.layout import CheckPoint, Layout
 from lgp.refine.modes import Mode, Switch, hand_exclusions
 from lgp.refine.pairs import Pair, mode_pairs
-from lgp.refine.program_parts import ObjectTrack, robot_fk_functions
+from lgp.refine.program_parts import ObjectTrack, gripper_function, robot_fk_functions
 
 
 @dataclass
@@ -57,6 +58,8 @@ class Program:
     objects: list[str]
     infeasible: list[str] = field(default_factory=list)
     keep: list[Any] = field(default_factory=list)  # callbacks the expressions use
+    curved: Any = None  # the rows g[:len(curved)] on their own (all but the distance rows)
+    poses: tuple[Any, Any] | None = None  # (Pa, Pb) 12 × M: the distance rows are dist(Pa, Pb) − margins
 
     def q_of(self, x: np.ndarray) -> np.ndarray:
         """Joint array (N+1, nq) of a decision vector."""
@@ -66,8 +69,13 @@ class Program:
         return next(b for b in self.blocks if b.name == name)
 
 
+#: distances beyond the largest margin plus this [m] are reported as that, without narrow phase
+DISTANCE_CAP = 0.2
+
+
 class _Builder:
-    """Collects constraint rows; one short method per part of the program."""
+    """Collects constraint rows as MX expressions of x: kinematics is one mapped function over
+    all check points, bodies' poses are gathered from its output by index, not per column."""
 
     def __init__(self, world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None]):
         self.world, self.layout, self.modes, self.switches = world, layout, modes, switches
@@ -76,29 +84,46 @@ class _Builder:
         self.q = ca.reshape(self.x, self.nq, layout.points)
         self.rows: list[tuple[str, Any, np.ndarray, np.ndarray]] = []
         self.checks = layout.check_points()
-        self.qc = ca.horzcat(*[self._q_at(c) for c in self.checks])
-        self.fk = {r: fn.map(len(self.checks))(self.qc[sl, :]) for r, (fn, sl) in robot_fk_functions(world).items()}
+        fks = robot_fk_functions(world)
+        self.fk = {r: fn.map(len(self.checks))(self._qc()[sl, :]) for r, (fn, sl) in fks.items()}
+        self._grip_fn = {r: (gripper_function(world.robots[r]), sl) for r, (_, sl) in fks.items()}
+        self._grip: dict[tuple[str, int], Any] = {}
         self.tracks = ObjectTrack(world, layout, modes, switches, self.gripper_column)
+        self._objects: dict[str, Any] = {}
 
-    def _q_at(self, c: CheckPoint) -> Any:
-        if c.alpha == 0.0:
-            return self.q[:, c.index]
-        return (1 - c.alpha) * self.q[:, c.index] + c.alpha * self.q[:, c.index + 1]
+    def _qc(self) -> Any:
+        """q at every check point, in `Layout.check_points` order: path points, then each substep."""
+        blocks = [self.q]
+        for s in range(1, self.layout.substeps + 1):
+            alpha = s / (self.layout.substeps + 1)
+            blocks.append((1 - alpha) * self.q[:, :-1] + alpha * self.q[:, 1:])
+        return ca.horzcat(*blocks)
 
-    def gripper_column(self, robot: str, c: int) -> Any:
-        """Pose column of robot's gripper at check point c."""
-        return self.fk[robot][:, c * (1 + self._ngeoms(robot))]
+    def _stride(self, robot: str) -> int:
+        return 1 + len(self.world.robots[robot].geometry.geometryObjects)
 
-    def _ngeoms(self, robot: str) -> int:
-        return len(self.world.robots[robot].geometry.geometryObjects)
+    def gripper_column(self, robot: str, i: int) -> Any:
+        """Pose column of robot's gripper at path point i, from its own kinematics call (so the
+        keyframe rows do not depend on the kinematics of every check point)."""
+        if (robot, i) not in self._grip:
+            fn, sl = self._grip_fn[robot]
+            self._grip[(robot, i)] = fn(self.q[sl, i])
+        return self._grip[(robot, i)]
 
-    def body_column(self, ref: tuple, c: int) -> Any:
-        """Pose column of a body at check point c."""
+    def gripper_matrix(self, robot: str, cs: list[int]) -> Any:
+        return self.fk[robot][:, [c * self._stride(robot) for c in cs]]
+
+    def body_matrix(self, ref: tuple, cs: list[int]) -> Any:
+        """Pose columns of a body at check points cs."""
         if ref[0] == "link":
-            return self.fk[ref[1]][:, c * (1 + self._ngeoms(ref[1])) + 1 + ref[2]]
+            k = self._stride(ref[1])
+            return self.fk[ref[1]][:, [c * k + 1 + ref[2] for c in cs]]
         if ref[0] == "object":
-            return self.tracks.column(ref[1], c, self.checks[c])
-        return ca.DM(pose_column((self.world.scene.body(ref[1]).pose[:3, :3], self.world.scene.body(ref[1]).pose[:3, 3])))
+            if ref[1] not in self._objects:
+                self._objects[ref[1]] = self.tracks.pose_matrix(ref[1], self.checks, self.gripper_matrix)
+            return self._objects[ref[1]][:, cs]
+        pose = self.world.scene.body(ref[1]).pose
+        return ca.repmat(ca.DM(pose_column((pose[:3, :3], pose[:3, 3]))), 1, len(cs))
 
     def cost(self) -> Any:
         dq = self.q[:, 1:] - self.q[:, :-1]
@@ -110,21 +135,35 @@ def build_program(world: World, layout: Layout, modes: list[Mode], switches: lis
     """Assemble the NLP of one skeleton; nothing is solved here."""
     b = _Builder(world, layout, modes, switches)
     b.rows += b.tracks.keyframe_rows()
-    keep = _add_collisions(b)
     g, lbg, ubg, blocks, infeasible = _stack_rows(b)
-    lbx, ubx = _bounds(world, layout)
-    frames = ca.Function("frames", [b.x], b.tracks.point_frames(layout.points))
+    curved = g
+    pa, pb, margins, dist = _collisions(b)
+    if dist is not None:
+        g = ca.vertcat(g, dist(pa, pb).T - ca.DM(margins))
+        blocks.append(Block("collisions", int(lbg.size), int(margins.size)))
+        lbg = np.concatenate([lbg, np.zeros(margins.size)])
+        ubg = np.concatenate([ubg, np.full(margins.size, np.inf)])
+    lbx, ubx = _bounds(world, layout, modes)
+    points = list(range(layout.points))
+    frames = ca.Function("frames", [b.x], [b.body_matrix(("object", o), points) for o in b.tracks.objects])
     start = np.tile(world.q_start(), layout.points) if x0 is None else x0
     return Program(layout, b.nq, b.x, b.cost(), g, lbg, ubg, lbx, ubx, start, blocks, modes, switches,
-                   frames, b.tracks.objects, infeasible, keep)
+                   frames, b.tracks.objects, infeasible, [dist], curved, None if dist is None else (pa, pb))
 
-
-def _bounds(world: World, layout: Layout) -> tuple[np.ndarray, np.ndarray]:
+def _bounds(world: World, layout: Layout, modes: list[Mode]) -> tuple[np.ndarray, np.ndarray]:
+    """Joint limits; q_0 fixed; fingers fixed per mode: open, or closed on the held object."""
     lo, hi = world.limits()
-    lbx, ubx = np.tile(lo, layout.points), np.tile(hi, layout.points)
-    q0 = world.q_start()
-    lbx[: world.nq], ubx[: world.nq] = q0, q0
-    return lbx, ubx
+    lbx, ubx = np.tile(lo, (layout.points, 1)), np.tile(hi, (layout.points, 1))
+    lbx[0] = ubx[0] = world.q_start()
+    for i in range(1, layout.points):
+        mode = modes[layout.segments_of_point(i)[-1]]
+        for name, robot in world.robots.items():
+            held = [b for b, r in mode.held if r == name]
+            width = grip_width(world.scene.body(held[0])) if held else None
+            for f in robot.finger_idx:
+                k = world.q_slices[name].start + f
+                lbx[i, k] = ubx[i, k] = hi[k] if width is None else min(width / len(robot.finger_idx), hi[k])
+    return lbx.ravel(), ubx.ravel()
 
 
 def _active_pairs(b: _Builder, c: CheckPoint, cache: dict[int, list[Pair]]) -> dict[tuple, float]:
@@ -144,58 +183,64 @@ def _active_pairs(b: _Builder, c: CheckPoint, cache: dict[int, list[Pair]]) -> d
     return active
 
 
-def _add_collisions(b: _Builder) -> list[Any]:
-    """One batched signed-distance call for all pairs at all check points: d − margin ≥ 0."""
+def _collisions(b: _Builder) -> tuple[Any, Any, np.ndarray, Any]:
+    """Poses (12 × M) of both bodies of every pair at every check point where it is active,
+    gathered pair by pair; their margins; one batched signed-distance callback. Pairs no
+    decision variable can move are left out."""
     from lgp.geometry.distance import PairDistances
 
     cache: dict[int, list[Pair]] = {}
-    cols_a, cols_b, geoms_a, geoms_b, margins = [], [], [], [], []
+    where: dict[tuple, list[tuple[int, float]]] = {}
     for ci, c in enumerate(b.checks):
         if c.is_point and c.index == 0:
             continue  # q_0 is given; its validity is checked before solving
-        for (ra, rb), margin in sorted(_active_pairs(b, c, cache).items(), key=repr):
-            cols_a.append(b.body_column(ra, ci))
-            cols_b.append(b.body_column(rb, ci))
-            geoms_a.append(b.world.shapes[ra])
-            geoms_b.append(b.world.shapes[rb])
-            margins.append(margin)
+        for key, margin in _active_pairs(b, c, cache).items():
+            where.setdefault(key, []).append((ci, margin))
+    blocks_a, blocks_b, geoms_a, geoms_b, margins = [], [], [], [], []
+    for (ra, rb), hits in sorted(where.items(), key=repr):
+        cs = [c for c, _ in hits]
+        pa, pb = b.body_matrix(ra, cs), b.body_matrix(rb, cs)
+        if not (ca.depends_on(pa, b.x) or ca.depends_on(pb, b.x)):
+            continue
+        blocks_a.append(pa)
+        blocks_b.append(pb)
+        geoms_a += [b.world.shapes[ra]] * len(cs)
+        geoms_b += [b.world.shapes[rb]] * len(cs)
+        margins += [m for _, m in hits]
     if not margins:
-        return []
-    dist = PairDistances(geoms_a, geoms_b, name="collisions")
-    d = dist(ca.horzcat(*cols_a), ca.horzcat(*cols_b)).T
-    m = np.array(margins)
-    b.rows.append(("collisions", d - ca.DM(m), np.zeros(len(m)), np.full(len(m), np.inf)))
-    return [dist]
+        return None, None, np.zeros(0), None
+    cap = max(margins) + DISTANCE_CAP
+    dist = PairDistances(geoms_a, geoms_b, cap=cap, name="collisions")
+    return ca.horzcat(*blocks_a), ca.horzcat(*blocks_b), np.array(margins), dist
 
 
 def _stack_rows(b: _Builder) -> tuple[Any, np.ndarray, np.ndarray, list[Block], list[str]]:
     """Concatenate rows; rows no decision variable can change are checked now and dropped."""
-    exprs, lbs, ubs, blocks, infeasible = [], [], [], [], []
-    start = 0
-    for name, expr, lb, ub in b.rows:
-        expr = ca.reshape(expr, -1, 1)
-        free = np.array([ca.depends_on(expr[i], b.x) for i in range(expr.shape[0])], dtype=bool)
-        if not free.all():
-            infeasible += _check_constant(b.x, name, expr, lb, ub, ~free)
-        if free.any():
-            idx = np.flatnonzero(free)
-            exprs.append(expr[idx.tolist()])
-            lbs.append(np.asarray(lb, float)[idx])
-            ubs.append(np.asarray(ub, float)[idx])
+    exprs = [ca.reshape(expr, -1, 1) for _, expr, _, _ in b.rows]
+    stacked = ca.vertcat(*exprs) if exprs else ca.MX(0, 1)
+    free = np.zeros(stacked.shape[0], dtype=bool)
+    free[np.array(ca.jacobian_sparsity(stacked, b.x).get_triplet()[0], dtype=int)] = True
+    values = np.array(ca.Function("rows", [b.x], [stacked])(np.zeros(b.x.shape[0]))).ravel()
+    keep, lbs, ubs, blocks, infeasible, start, at = [], [], [], [], [], 0, 0
+    for (name, expr, lb, ub), e in zip(b.rows, exprs):
+        n = e.shape[0]
+        lo, hi = np.broadcast_to(np.asarray(lb, float), (n,)), np.broadcast_to(np.asarray(ub, float), (n,))
+        mask = free[at:at + n]
+        infeasible += _check_constant(name, values[at:at + n], lo, hi, ~mask)
+        idx = np.flatnonzero(mask)
+        if idx.size:
+            keep += (at + idx).tolist()
+            lbs.append(lo[idx])
+            ubs.append(hi[idx])
             blocks.append(Block(name, start, int(idx.size)))
             start += int(idx.size)
-    g = ca.vertcat(*exprs) if exprs else ca.MX(0, 1)
+        at += n
     cat = (lambda v: np.concatenate(v) if v else np.zeros(0))
-    return g, cat(lbs), cat(ubs), blocks, infeasible
+    return stacked[keep], cat(lbs), cat(ubs), blocks, infeasible
 
 
-def _check_constant(x: Any, name: str, expr: Any, lb: np.ndarray, ub: np.ndarray, fixed: np.ndarray) -> list[str]:
+def _check_constant(name: str, values: np.ndarray, lo: np.ndarray, hi: np.ndarray, fixed: np.ndarray) -> list[str]:
     """Messages for constant rows outside their bounds (tolerance 1e-6)."""
-    idx = np.flatnonzero(fixed)
-    fn = ca.Function("constant_rows", [x], [ca.vertcat(*[expr[int(i)] for i in idx])])
-    values = np.array(fn(np.zeros(x.shape[0]))).ravel()
-    lo, hi = np.asarray(lb, float)[idx], np.asarray(ub, float)[idx]
-    bad = (values < lo - 1e-6) | (values > hi + 1e-6)
-    return [f"{name}: row {int(i)} is {v:.4g}, must be in [{a:.4g}, {c:.4g}] and nothing can change it"
-            for i, v, a, c, flag in zip(idx, values, lo, hi, bad) if flag]
-
+    bad = fixed & ((values < lo - 1e-6) | (values > hi + 1e-6))
+    return [f"{name}: row {int(i)} is {values[i]:.4g}, must be in [{lo[i]:.4g}, {hi[i]:.4g}] and nothing can change it"
+            for i in np.flatnonzero(bad)]

@@ -16,7 +16,7 @@ import numpy as np
 from lgp.geometry.kinematics import Kinematics
 from lgp.geometry.pose import compose, inverse, pose_column, pose_from_column
 from lgp.geometry.world import World
-from lgp.refine.keyframes import Rows, grasp_rows, placement_rows, surface
+from lgp.refine.keyframes import Hand, Rows, grasp_rows, placement_rows, surface
 from lgp.refine.layout import CheckPoint, Layout
 from lgp.refine.modes import Mode, Switch
 
@@ -34,6 +34,11 @@ def robot_fk_functions(world: World) -> dict[str, tuple[ca.Function, slice]]:
             offsets.append(robot.model.frames[g.parentFrame].placement.inverse() * g.placement)
         out[name] = (kin.function(frames, offsets), world.q_slices[name])
     return out
+
+
+def gripper_function(robot: Any) -> ca.Function:
+    """q_r -> pose column of the robot's gripper frame."""
+    return Kinematics(robot.model).function([robot.gripper_frame])
 
 
 class ObjectTrack:
@@ -60,12 +65,24 @@ class ObjectTrack:
             after[sw.object] = ("rest", pose_column(compose(grip, pose_from_column(prev[2]))))
         return after
 
-    def column(self, obj: str, c: int, check: CheckPoint) -> Any:
-        """Pose column of `obj` at check point c (in the later mode at a keyframe)."""
-        st = self.state[check.segments[-1]][obj]
-        if st[0] == "rest":
-            return st[1]
-        return pose_column(compose(pose_from_column(self.gripper_column(st[1], c)), pose_from_column(st[2])))
+    def pose_matrix(self, obj: str, checks: list[CheckPoint], gripper_matrix: Callable[[str, list[int]], Any]) -> Any:
+        """12 × len(checks) pose columns of `obj` at every check point, built per mode with one
+        mapped composition G_r(q) T_b for the held ones; `gripper_matrix(r, cs)` gives the
+        gripper's pose columns at check points cs."""
+        groups: dict[int, list[int]] = {}
+        for c, check in enumerate(checks):
+            groups.setdefault(check.segments[-1], []).append(c)
+        blocks, order = [], []
+        for j, cs in sorted(groups.items()):
+            st = self.state[j][obj]
+            if st[0] == "rest":
+                blocks.append(ca.repmat(st[1], 1, len(cs)))
+            else:
+                grip = gripper_matrix(st[1], cs)
+                blocks.append(_compose_fn().map(len(cs))(grip, ca.repmat(st[2], 1, len(cs))))
+            order += cs
+        full = ca.horzcat(*blocks)
+        return full[:, np.argsort(order).tolist()]
 
     def keyframe_rows(self) -> Rows:
         """Grasp and placement constraints of every switch at its keyframe."""
@@ -79,7 +96,8 @@ class ObjectTrack:
             if sw.kind == "grasp":
                 grip = pose_from_column(self.gripper_column(sw.robot, point))
                 obj = pose_from_column(self.state[k - 1][sw.object][1])
-                rows += grasp_rows(name, sw.grasp, grip, body, obj)
+                robot = self.world.robots[sw.robot]
+                rows += grasp_rows(name, sw.grasp, grip, body, obj, Hand(robot.spec.grasp_depth, robot.max_open))
             else:
                 rows += self._placement(name, k, sw, body)
         return rows
@@ -93,13 +111,16 @@ class ObjectTrack:
         obj = pose_from_column(self.state[k][sw.object][1])
         return placement_rows(name, sw.placement, body, obj, frame, surf, 0.005)
 
-    def point_frames(self, points: int) -> list[Any]:
-        """Per object, the 12 × points matrix of its pose columns at the path points."""
-        out = []
-        for obj in self.objects:
-            cols = [self.column(obj, i, CheckPoint(i, 0.0, self.layout.segments_of_point(i))) for i in range(points)]
-            out.append(ca.horzcat(*cols))
-        return out
+
+_COMPOSE: list[ca.Function] = []
+
+
+def _compose_fn() -> ca.Function:
+    """(a, b) pose columns -> pose column of a·b, built once."""
+    if not _COMPOSE:
+        a, b = ca.SX.sym("a", 12), ca.SX.sym("b", 12)
+        _COMPOSE.append(ca.Function("compose", [a, b], [pose_column(compose(pose_from_column(a), pose_from_column(b)))]))
+    return _COMPOSE[0]
 
 
 def _column_of(h: np.ndarray) -> Any:

@@ -14,7 +14,8 @@ import numpy as np
 from lgp.geometry.scene import Scene
 from lgp.logic.strips import Atom
 from lgp.refine.declaration import Refinement
-from lgp.refine.keyframes import surface
+from lgp.geometry.world import World
+from lgp.refine.keyframes import Hand, grasp_residuals, surface
 from lgp.refine.modes import Mode
 
 
@@ -49,20 +50,25 @@ def _static(scene: Scene, name: str) -> np.ndarray:
     return scene.body(name).pose
 
 
-def grasped(scene: Scene, gripper: np.ndarray, frame: np.ndarray, obj: str, tol: Tolerances = Tolerances()) -> bool:
-    """The point grasp: gripper point on the object's vertical axis, inside it."""
-    o = frame[:3, :3].T @ (gripper[:3, 3] - frame[:3, 3])
-    h = scene.body(obj).half_height()
-    return bool(abs(o[0]) <= tol.position and abs(o[1]) <= tol.position and abs(o[2]) <= h + tol.position)
+def grasped(scene: Scene, kind: str, hand: Hand, gripper: np.ndarray, frame: np.ndarray, obj: str,
+            tol: Tolerances = Tolerances()) -> bool:
+    """The grasp relation of `kind` holds between gripper and object, within tolerance."""
+    r_rel = frame[:3, :3].T @ gripper[:3, :3]
+    p_rel = frame[:3, :3].T @ (gripper[:3, 3] - frame[:3, 3])
+    for _, value, lo, hi in grasp_residuals(kind, r_rel, p_rel, scene.body(obj), hand):
+        v = np.asarray(value, dtype=float).ravel()
+        if (v < np.asarray(lo) - tol.position).any() or (v > np.asarray(hi) + tol.position).any():
+            return False
+    return True
 
 
-def abstraction(scene: Scene, refinement: Refinement, mode: Mode, grippers: dict[str, np.ndarray],
+def abstraction(world: World, refinement: Refinement, mode: Mode, grippers: dict[str, np.ndarray],
                 frames: dict[str, np.ndarray], candidates: set[Atom]) -> set[Atom]:
     """Φ(q) restricted to `candidates`: those of them that hold geometrically."""
-    return {a for a in candidates if holds(scene, refinement, mode, grippers, frames, a)}
+    return {a for a in candidates if holds(world, refinement, mode, grippers, frames, a)}
 
 
-def holds(scene: Scene, refinement: Refinement, mode: Mode, grippers: dict[str, np.ndarray],
+def holds(world: World, refinement: Refinement, mode: Mode, grippers: dict[str, np.ndarray],
           frames: dict[str, np.ndarray], atom: Atom) -> bool:
     """Whether one fluent with a geometric meaning holds (True for fluents without one)."""
     decl = refinement.fluents.get(atom.predicate)
@@ -74,6 +80,9 @@ def holds(scene: Scene, refinement: Refinement, mode: Mode, grippers: dict[str, 
         return all(r != robot for _, r in mode.held)
     if decl.meaning == "holding":
         b = role["object"]
-        return mode.holder(b) == robot and grasped(scene, grippers[robot], frames[b], b)
+        if mode.holder(b) != robot:
+            return False
+        r = world.robots[robot]
+        return grasped(world.scene, mode.grasp(b), Hand(r.spec.grasp_depth, r.max_open), grippers[robot], frames[b], b)
     b, s = role["object"], role["support"]
-    return not mode.is_held(b) and rests_on(scene, frames, b, s, refinement.stack_tolerance)
+    return not mode.is_held(b) and rests_on(world.scene, frames, b, s, refinement.stack_tolerance)

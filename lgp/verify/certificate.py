@@ -47,7 +47,7 @@ def keyframe_fluents(world: World, refinement: Refinement, traj: Trajectory, sta
         poser.update(traj.q[i])
         grippers = {r: poser.gripper(r) for r in world.robots}
         frames = traj.frames_at(i)
-        missing = sorted(str(a) for a in s if not holds(world.scene, refinement, traj.modes[k], grippers, frames, a))
+        missing = sorted(str(a) for a in s if not holds(world, refinement, traj.modes[k], grippers, frames, a))
         if missing:
             return Check("fluents", False, f"keyframe {k}: {', '.join(missing)} not true geometrically")
     return Check("fluents", True, f"s_k ⊆ Φ(q_k) at all {len(states)} keyframes")
