@@ -23,6 +23,13 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--json", help="write the result JSON here")
     s.add_argument("--html", help="write a self-contained meshcat animation here")
     s.add_argument("--seed", type=int, default=0, help="seed of the warm-start noise")
+    s.add_argument("--save-skeleton", help="write the skeleton found to this skeleton file")
+    b = sub.add_parser("batch", help="solve many problems, one JSON line each")
+    b.add_argument("problems", nargs="+", help="problem folders")
+    b.add_argument("--jobs", type=int, default=1, help="problems solved in parallel")
+    b.add_argument("--out", default="results.jsonl", help="JSON lines file (appended; finished problems are skipped)")
+    b.add_argument("--budget", type=float, default=60.0, help="wall-time budget per problem [s]")
+    b.add_argument("--seed", type=int, default=0)
     return ap
 
 
@@ -31,6 +38,10 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.command == "solve":
             return _solve(args)
+        if args.command == "batch":
+            from lgp.batch import run_batch
+
+            return run_batch(args.problems, args.out, args.jobs, args.budget, args.seed)
     except LgpError as e:
         print(f"lgp: error: {e}", file=sys.stderr)
         return 2
@@ -45,18 +56,44 @@ def _solve(args: argparse.Namespace) -> int:
     import lgp
     from lgp.report import print_result
 
+    for out in (args.json, args.html, args.save_skeleton):
+        _check_writable(out)
     problem = lgp.load(args.problem or DEFAULT_PROBLEM)
     t_load = time.perf_counter() - t0
     options = lgp.SolveOptions(budget_s=args.budget, top_k=args.top_k, seed=args.seed)
     skeleton = lgp.read_skeleton(args.skeleton, problem) if args.skeleton else None
     result = lgp.solve(problem, options, skeleton=skeleton)
     result.times["load_s"] = t_load
+    result.times["total_s"] = time.perf_counter() - t0
     print_result(problem, result)
-    if args.json:
-        from lgp.io.result_json import result_dict, write_result
-
-        write_result(args.json, result_dict(problem, result))
+    _write_outputs(args, problem, result)
     return 0 if result.status == "solved" else 1
+
+
+def _check_writable(path: str | None) -> None:
+    """Fail before solving, not after, when an output file cannot be written."""
+    if path is None:
+        return
+    folder = Path(path).resolve().parent
+    if not folder.is_dir():
+        raise LgpError(f"{path}: cannot write: folder {folder} does not exist")
+
+
+def _write_outputs(args: argparse.Namespace, problem, result) -> None:  # type: ignore[no-untyped-def]
+    from lgp.io.result_json import result_dict, write_result
+
+    data = result_dict(problem, result)
+    if args.json:
+        write_result(args.json, data)
+    if args.html and result.best is not None:
+        from lgp.viz import write_html
+
+        write_html(data, args.html)
+        print(f"animation {args.html}")
+    if args.save_skeleton and result.best is not None:
+        from lgp.problem.skeleton_file import write_skeleton
+
+        write_skeleton(args.save_skeleton, result.best.skeleton, problem.name)
 
 
 if __name__ == "__main__":

@@ -16,11 +16,11 @@ import numpy as np
 from lgp.errors import InputError
 from lgp.logic.skeletons import Skeleton, skeletons
 from lgp.problem import Problem
-from lgp.refine.layout import Layout
-from lgp.refine.modes import Mode, Switch
-from lgp.refine.nlp import NlpOptions, NlpResult, solve_program
-from lgp.refine.program import Program, build_program
-from lgp.refine.trajectory import Trajectory
+from lgp.refinement.layout import Layout
+from lgp.refinement.modes import Mode, Switch
+from lgp.refinement.nlp import NlpOptions, NlpResult, solve_program
+from lgp.refinement.program import Program, build_program
+from lgp.refinement.trajectory import Trajectory
 from lgp.verify.certificate import Certificate, certify
 
 
@@ -176,18 +176,19 @@ def solve(problem: Problem, options: SolveOptions = SolveOptions(), skeleton: Sk
         tried.append(_refine(problem, sk, options))
         if tried[-1].status == "solved":
             break
-    return _result(problem, tried, status, time.perf_counter() - t0)
+    return _result(problem, tried, status, time.perf_counter() - t0, options.top_k)
 
 
-def _result(problem: Problem, tried: list[Solution], status: str, total: float) -> Result:
+def _result(problem: Problem, tried: list[Solution], status: str, total: float, top_k: int) -> Result:
     ranked = sorted(tried, key=lambda s: (s.status != "solved", s.cost if s.status == "solved" else np.inf))
     best = ranked[0] if ranked and ranked[0].status == "solved" else None
     if best is not None:
-        return Result(problem.name, "solved", "", best, ranked, {"total_s": total})
+        return Result(problem.name, "solved", "", best, ranked[:top_k], {"total_s": total})
     if not tried:
-        reason = "no skeleton reaches the goal within the length limit"
+        reason = ("budget spent before any skeleton was refined" if status == "budget"
+                  else "no skeleton reaches the goal within the length limit")
     else:
         reason = f"every skeleton tried ({len(tried)}) failed; first: {tried[0].skeleton}: {tried[0].reason}"
         if status == "budget":
             reason = f"budget spent after {len(tried)} skeletons; " + reason
-    return Result(problem.name, status, reason, None, ranked, {"total_s": total})
+    return Result(problem.name, status, reason, None, ranked[:top_k], {"total_s": total})

@@ -5,7 +5,7 @@ from __future__ import annotations
 from lgp.geometry.scene import Scene
 from lgp.logic.strips import Task
 from lgp.problem.yaml_file import YamlDoc
-from lgp.refine.declaration import Refinement
+from lgp.refinement.declaration import Refinement
 
 SECTIONS = {"robot": "robots", "object": "objects", "support": "supports, objects or obstacles"}
 

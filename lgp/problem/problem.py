@@ -14,8 +14,8 @@ from lgp.errors import InputError
 from lgp.geometry.scene import Scene
 from lgp.geometry.world import World
 from lgp.logic.strips import Task
-from lgp.refine.declaration import Refinement
-from lgp.refine.modes import Mode, Switch, ground_switch, initial_mode, mode_sequence
+from lgp.refinement.declaration import Refinement
+from lgp.refinement.modes import Mode, Switch, ground_switch, initial_mode, mode_sequence
 
 
 @dataclass

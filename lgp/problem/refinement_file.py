@@ -6,7 +6,7 @@ from pathlib import Path
 from typing import Any
 
 from lgp.problem.yaml_file import YamlDoc
-from lgp.refine.declaration import (
+from lgp.refinement.declaration import (
     GRASP_KINDS,
     MEANINGS,
     PLACEMENT_KINDS,

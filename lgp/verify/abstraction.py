@@ -13,10 +13,10 @@ import numpy as np
 
 from lgp.geometry.scene import Scene
 from lgp.logic.strips import Atom
-from lgp.refine.declaration import Refinement
+from lgp.refinement.declaration import Refinement
 from lgp.geometry.world import World
-from lgp.refine.keyframes import Hand, grasp_residuals, surface
-from lgp.refine.modes import Mode
+from lgp.refinement.keyframes import Hand, grasp_residuals, surface
+from lgp.refinement.modes import Mode
 
 
 @dataclass(frozen=True)

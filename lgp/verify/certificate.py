@@ -8,9 +8,9 @@ from dataclasses import dataclass
 
 from lgp.geometry.world import World
 from lgp.logic.strips import State
-from lgp.refine.declaration import Refinement
-from lgp.refine.modes import Switch
-from lgp.refine.trajectory import Trajectory
+from lgp.refinement.declaration import Refinement
+from lgp.refinement.modes import Switch
+from lgp.refinement.trajectory import Trajectory
 from lgp.verify.abstraction import holds
 from lgp.verify.motion import Poser, limits_ok, modes_ok, sweep
 

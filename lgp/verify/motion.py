@@ -13,9 +13,9 @@ import numpy as np
 
 from lgp.geometry.distance import signed_distance
 from lgp.geometry.world import BodyRef, World
-from lgp.refine.modes import Mode, Switch, hand_exclusions
-from lgp.refine.pairs import Pair, mode_pairs
-from lgp.refine.trajectory import Trajectory
+from lgp.refinement.modes import Mode, Switch, hand_exclusions
+from lgp.refinement.pairs import Pair, mode_pairs
+from lgp.refinement.trajectory import Trajectory
 
 
 @dataclass(frozen=True)

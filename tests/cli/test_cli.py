@@ -21,7 +21,7 @@ SEED_LAB = REPO / "models" / "seed_lab"
 
 def lgp_solve(*args: str | Path, cwd: Path) -> subprocess.CompletedProcess[str]:
     cmd = [sys.executable, "-m", "lgp.cli", "solve", *map(str, args)]
-    return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=120)
+    return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=120, check=False)
 
 
 def replace_once(path: Path, old: str, new: str) -> None:
@@ -217,9 +217,6 @@ def test_unreachable_goal_exits_1_and_says_why(make_lab: Callable[..., Path], tm
     assert data["status"] == "unreachable" and data["certified"] is False and data["skeleton"] is None
 
 
-@pytest.mark.xfail(strict=True, reason="with --budget 0 the result says 'budget: no skeleton reaches the goal "
-                   "within the length limit': solver._result gives the no-skeleton reason whenever nothing "
-                   "was tried, though the goal is reachable and only the budget stopped the search")
 def test_spent_budget_says_budget_not_no_skeleton(tmp_path: Path) -> None:
     proc = lgp_solve(SEED_LAB, "--budget", "0", cwd=tmp_path)
     assert proc.returncode == 1
@@ -252,15 +249,11 @@ def test_bad_skeleton_file_names_it(tmp_path: Path, step: str, words: tuple[str,
 # --- output files -----------------------------------------------------------------------------
 
 
-@pytest.mark.xfail(strict=True, reason="--json into a folder that does not exist ends in a FileNotFoundError "
-                   "traceback with exit 1 (after solving) instead of a one-line `lgp: error:` naming the path")
 def test_unwritable_json_path_is_a_one_line_error(tmp_path: Path) -> None:
     out = tmp_path / "no_such_dir" / "out.json"
     assert_input_error(lgp_solve(SEED_LAB, "--json", out, cwd=tmp_path), str(out))
 
 
-@pytest.mark.xfail(strict=True, reason="--html OUT is accepted by the parser but cli._solve never uses it: "
-                   "exit 0 and no file is written")
 def test_html_option_writes_the_animation(tmp_path: Path) -> None:
     out = tmp_path / "anim.html"
     proc = lgp_solve(SEED_LAB, "--html", out, cwd=tmp_path)

@@ -18,10 +18,10 @@ import pytest
 import lgp
 from lgp.logic.skeletons import Skeleton
 from lgp.logic.strips import states_along
-from lgp.refine.layout import CheckPoint, Layout
-from lgp.refine.modes import Mode, hand_exclusions
-from lgp.refine.pairs import mode_pairs
-from lgp.refine.program import build_program
+from lgp.refinement.layout import CheckPoint, Layout
+from lgp.refinement.modes import Mode, hand_exclusions
+from lgp.refinement.pairs import mode_pairs
+from lgp.refinement.program import build_program
 from lgp.solver import decode
 
 LINK = ("link", "r", 0)  # the point robot's one collision sphere (its hand)

@@ -10,6 +10,7 @@ certificate is not a rubber stamp, tampered trajectories fail it by name.
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Callable
 from dataclasses import replace
@@ -19,6 +20,7 @@ import numpy as np
 import pytest
 
 import lgp
+from lgp.solver import refine
 from lgp.verify.certificate import certify
 
 CENTRE = np.array([0.5, 0.5])
@@ -148,7 +150,7 @@ def test_certificate_holds_and_the_straight_line_would_not(solved, traj) -> None
     q = [tuple(p) for p in traj.q]
     assert not seed_straight_line_collision_free(q[0], q[-1])
     assert not seed_straight_line_collision_free(q[k1], q[k2])
-    assert all(seed_straight_line_collision_free(a, b) for a, b in zip(q[:-1], q[1:]))
+    assert all(seed_straight_line_collision_free(a, b) for a, b in itertools.pairwise(q))
     assert point_segment_distance(CENTRE, traj.q[k1], traj.q[k2]) < DISC_R
 
 
@@ -163,6 +165,21 @@ def test_start_in_collision_is_an_input_error(make_lab: Callable[..., Path]) -> 
         lgp.solve(problem)
     assert info.value.path == str(scene)
     assert str(scene) in str(info.value) and "collision" in str(info.value)
+    skeleton = lgp.read_skeleton(_skeleton_file(lab), problem)
+    with pytest.raises(lgp.InputError, match="collision"):
+        refine(problem, skeleton)
+
+
+def test_lgp_refine_is_the_documented_function(seed_lab_problem) -> None:  # type: ignore[no-untyped-def]
+    import lgp.solver  # what every solve imports
+
+    assert callable(lgp.refine)
+
+
+def _skeleton_file(folder: Path) -> Path:
+    path = folder / "skeleton.yaml"
+    path.write_text("skeleton: [[pick, r, box, table], [place, r, box, shelf]]\n")
+    return path
 
 
 # --- the certificate can fail ----------------------------------------------------------------

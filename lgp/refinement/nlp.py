@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
-from lgp.refine.program import Program
+from lgp.refinement.program import Program
 
 
 @dataclass(frozen=True)

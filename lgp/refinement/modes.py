@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from lgp.logic.strips import Action, Atom, State
-from lgp.refine.declaration import Refinement
+from lgp.refinement.declaration import Refinement
 
 
 @dataclass(frozen=True)

@@ -67,7 +67,7 @@ def grasp_residuals(kind: str, r_rel: Any, p_rel: Any, obj: Body, hand: Hand) ->
     if kind == "top":
         h = obj.half_height()
         offset = 0.0 if hand.depth is None else h - hand.depth
-        return [("grasp_down", cat(r_rel[0, 2], r_rel[1, 2], r_rel[2, 2]), np.array([0, 0, -1.0]), np.array([0, 0, -0.5])),
+        return [("grasp_down", cat(r_rel[0, 2], r_rel[1, 2], r_rel[2, 2]), np.array([0, 0, -np.inf]), np.array([0, 0, -0.5])),
                 ("grasp_at", p_rel - _vec(cat, 0.0, 0.0, offset), np.zeros(3), np.zeros(3))] + \
             _finger_rows(cat, r_rel[0, 1], r_rel[1, 1], sx, sy, hand.max_open)
     a0, a1 = r_rel[0, 2], r_rel[1, 2]  # approach direction z_g in the object frame
@@ -131,7 +131,7 @@ def placement_rows(name: str, kind: str, obj: Body, obj_pose: Pose, frame: Pose,
     r_l, p_l = compose((frame[0].T, -(frame[0].T @ frame[1])), obj_pose)
     rows: Rows = [
         (f"{name}.on_surface", p_l[2] - obj.half_height() - surf.height, np.zeros(1), np.zeros(1)),
-        (f"{name}.upright", ca.vertcat(r_l[0, 2], r_l[1, 2], r_l[2, 2]), np.array([0, 0, 0.5]), np.array([0, 0, 1.0])),
+        (f"{name}.upright", ca.vertcat(r_l[0, 2], r_l[1, 2], r_l[2, 2]), np.array([0, 0, 0.5]), np.array([0, 0, np.inf])),
     ]
     if kind == "stack":
         tol = np.full(2, stack_tol)

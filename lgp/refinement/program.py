@@ -21,11 +21,11 @@ import numpy as np
 
 from lgp.geometry.pose import pose_column
 from lgp.geometry.world import World
-from lgp.refine.keyframes import grip_width
-from lgp.refine.layout import CheckPoint, Layout
-from lgp.refine.modes import Mode, Switch, hand_exclusions
-from lgp.refine.pairs import Pair, mode_pairs
-from lgp.refine.program_parts import ObjectTrack, gripper_function, robot_fk_functions
+from lgp.refinement.keyframes import grip_width
+from lgp.refinement.layout import CheckPoint, Layout
+from lgp.refinement.modes import Mode, Switch, hand_exclusions
+from lgp.refinement.pairs import Pair, mode_pairs
+from lgp.refinement.program_parts import ObjectTrack, gripper_function, robot_fk_functions
 
 
 @dataclass
@@ -71,6 +71,9 @@ class Program:
 
 #: distances beyond the largest margin plus this [m] are reported as that, without narrow phase
 DISTANCE_CAP = 0.2
+#: bodies allowed to touch (margin 0) keep this much between keyframes [m], so that the motion
+#: between check points cannot cut into them; at keyframes they may touch
+CONTACT_CLEARANCE = 0.002
 
 
 class _Builder:
@@ -176,7 +179,9 @@ def _active_pairs(b: _Builder, c: CheckPoint, cache: dict[int, list[Pair]]) -> d
             cache[j] = mode_pairs(b.world, b.modes[j], excl, b.world.scene.options.margin)
         per_segment.append({(p.a, p.b): p for p in cache[j]})
     common = set.intersection(*[set(d) for d in per_segment])
-    active = {k: min(d[k].margin for d in per_segment) for k in common if per_segment[0][k].moving}
+    at_keyframe = c.is_point and c.index % b.layout.steps == 0
+    floor = 0.0 if at_keyframe else CONTACT_CLEARANCE
+    active = {k: max(floor, min(d[k].margin for d in per_segment)) for k in common if per_segment[0][k].moving}
     last = c.segments[-1]
     if c.is_point and c.index == b.layout.keyframe(last) and last > 0:
         active.update({(p.a, p.b): p.margin for p in cache[last] if not p.moving})

@@ -16,9 +16,9 @@ import numpy as np
 from lgp.geometry.kinematics import Kinematics
 from lgp.geometry.pose import compose, inverse, pose_column, pose_from_column
 from lgp.geometry.world import World
-from lgp.refine.keyframes import Hand, Rows, grasp_rows, placement_rows, surface
-from lgp.refine.layout import CheckPoint, Layout
-from lgp.refine.modes import Mode, Switch
+from lgp.refinement.keyframes import Hand, Rows, grasp_rows, placement_rows, surface
+from lgp.refinement.layout import CheckPoint, Layout
+from lgp.refinement.modes import Mode, Switch
 
 
 def robot_fk_functions(world: World) -> dict[str, tuple[ca.Function, slice]]:

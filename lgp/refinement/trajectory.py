@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lgp.refine.modes import Mode
+from lgp.refinement.modes import Mode
 
 
 @dataclass

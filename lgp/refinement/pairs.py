@@ -14,7 +14,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from lgp.geometry.world import BodyRef, World
-from lgp.refine.modes import Mode
+from lgp.refinement.modes import Mode
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,5 @@
+(define (problem panda-tower3)
+  (:domain blocks)
+  (:objects panda - robot b1 b2 b3 - movable table spot - surface)
+  (:init (handempty panda) (on b1 table) (on b2 table) (on b3 table) (clear b1) (clear b2) (clear b3))
+  (:goal (and (on b1 spot) (on b2 b1) (on b3 b2))))

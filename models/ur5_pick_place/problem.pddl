@@ -1,0 +1,5 @@
+(define (problem ur5-pick-place)
+  (:domain blocks)
+  (:objects ur5 - robot b1 - movable table goal - surface)
+  (:init (handempty ur5) (on b1 table) (clear b1))
+  (:goal (on b1 goal)))
