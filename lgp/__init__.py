@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from typing import Any
 
-__all__ = ["load", "solve", "refine", "SolveOptions", "read_skeleton", "LgpError", "InputError"]
+__all__ = ["InputError", "LgpError", "SolveOptions", "load", "read_skeleton", "refine", "solve"]
 
 from lgp.errors import InputError, LgpError
 
@@ -22,7 +22,7 @@ def __getattr__(name: str) -> Any:
 
         return load
     if name in ("solve", "refine", "SolveOptions"):
-        import lgp.solver as solver
+        from lgp import solver
 
         return getattr(solver, name)
     if name == "read_skeleton":

@@ -48,16 +48,16 @@ def run_batch(problems: list[str], out: str, jobs: int, budget: float, seed: int
     path = Path(out)
     todo = [p for p in problems if p not in finished(path)]
     statuses: list[str] = []
-    with path.open("a") as f, tqdm(total=len(todo), unit="problem") as bar:
-        with ProcessPoolExecutor(max_workers=max(1, jobs)) as pool:
-            futures = {pool.submit(solve_one, p, budget, seed): p for p in todo}
-            for fut in as_completed(futures):
-                data = fut.result()
-                f.write(json.dumps(data) + "\n")
-                f.flush()
-                statuses.append(data["status"])
-                bar.set_postfix_str(f"{data['problem']}: {data['status']}")
-                bar.update()
+    with path.open("a") as f, tqdm(total=len(todo), unit="problem") as bar, \
+            ProcessPoolExecutor(max_workers=max(1, jobs)) as pool:
+        futures = {pool.submit(solve_one, p, budget, seed): p for p in todo}
+        for fut in as_completed(futures):
+            data = fut.result()
+            f.write(json.dumps(data) + "\n")
+            f.flush()
+            statuses.append(data["status"])
+            bar.set_postfix_str(f"{data['problem']}: {data['status']}")
+            bar.update()
     skipped = len(problems) - len(todo)
     print(f"{statuses.count('solved')}/{len(todo)} solved" + (f", {skipped} already in {out}" if skipped else ""))
     return 0 if all(s == "solved" for s in statuses) else 1

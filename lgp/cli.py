@@ -30,6 +30,10 @@ def _parser() -> argparse.ArgumentParser:
     b.add_argument("--out", default="results.jsonl", help="JSON lines file (appended; finished problems are skipped)")
     b.add_argument("--budget", type=float, default=60.0, help="wall-time budget per problem [s]")
     b.add_argument("--seed", type=int, default=0)
+    m = sub.add_parser("bench", help="median solve times of problems (not a test: compare within one run)")
+    m.add_argument("problems", nargs="+", help="problem folders")
+    m.add_argument("--repeat", type=int, default=5)
+    m.add_argument("--seed", type=int, default=0)
     return ap
 
 
@@ -42,6 +46,10 @@ def main(argv: list[str] | None = None) -> int:
             from lgp.batch import run_batch
 
             return run_batch(args.problems, args.out, args.jobs, args.budget, args.seed)
+        if args.command == "bench":
+            from lgp.bench import run_bench
+
+            return run_bench(args.problems, args.repeat, args.seed)
     except LgpError as e:
         print(f"lgp: error: {e}", file=sys.stderr)
         return 2

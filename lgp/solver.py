@@ -8,18 +8,20 @@ cost, within a time budget.
 
 from __future__ import annotations
 
+import itertools
 import time
 from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from lgp.errors import InputError
+from lgp.geometry.world import World
 from lgp.logic.skeletons import Skeleton, skeletons
 from lgp.problem import Problem
 from lgp.refinement.layout import Layout
 from lgp.refinement.modes import Mode, Switch
 from lgp.refinement.nlp import NlpOptions, NlpResult, solve_program
-from lgp.refinement.program import Program, build_program
+from lgp.refinement.program import ACTIVE_WINDOW, Program, build_program
 from lgp.refinement.trajectory import Trajectory
 from lgp.verify.certificate import Certificate, certify
 
@@ -33,7 +35,7 @@ class SolveOptions:
     max_length: int | None = None
     max_skeletons: int = 50
     seed: int = 0
-    nlp: NlpOptions = NlpOptions()
+    nlp: NlpOptions = field(default_factory=NlpOptions)
     path_hessian: str = "linear-distances"  # building the exact one costs seconds on long paths
 
 
@@ -77,9 +79,9 @@ def _refine(problem: Problem, skeleton: Skeleton, options: SolveOptions) -> Solu
     world = problem.world
     rng = np.random.default_rng(options.seed)
     opts = world.scene.options
-    key_prog = build_program(world, Layout(len(skeleton), 1, 0), modes, switches)
-    key_prog.x0 = _perturbed(key_prog, np.tile(world.q_start(), key_prog.layout.points), rng)
-    key = _stage(key_prog, options)
+    key_layout = Layout(len(skeleton), 1, 0)
+    x0 = _perturbed(world, np.tile(world.q_start(), key_layout.points), rng)
+    key_prog, key = _solve_stage(world, key_layout, modes, switches, x0, options, "exact")
     sol = Solution(skeleton, "infeasible", stages={"keyframes": key})
     sol.times["keyframes_s"] = time.perf_counter() - t0
     if not key.success:
@@ -87,15 +89,32 @@ def _refine(problem: Problem, skeleton: Skeleton, options: SolveOptions) -> Solu
         return sol
     t1 = time.perf_counter()
     layout = Layout(len(skeleton), opts.steps, opts.substeps)
-    path_prog = build_program(world, layout, modes, switches)
-    path_prog.x0 = _perturbed(path_prog, _interpolate(key_prog.q_of(key.x), opts.steps), rng)
-    path = _stage(path_prog, options, options.path_hessian)
+    x0 = _perturbed(world, _interpolate(key_prog.q_of(key.x), opts.steps), rng)
+    path_prog, path = _solve_stage(world, layout, modes, switches, x0, options, options.path_hessian)
     sol.stages["path"] = path
     sol.times["path_s"] = time.perf_counter() - t1
     if not path.success:
         sol.reason = f"path infeasible ({path.status}); worst: {path.worst} by {path.violation:.3g}"
         return sol
     return _certified(problem, sol, path_prog, path, modes, switches, time.perf_counter())
+
+
+def _solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None],
+                 x0: np.ndarray, options: SolveOptions, hessian: str) -> tuple[Program, NlpResult]:
+    """Solve with the distance rows near the warm start; if a row left out ends up violated,
+    add the rows near the solution and solve again from it (at most three rounds)."""
+    active = None
+    for _ in range(3):
+        prog = build_program(world, layout, modes, switches, x0=x0, active=active)
+        res = _stage(prog, options, hessian)
+        cands = prog.candidates
+        if not res.success or cands is None or prog.active is None or prog.active.all():
+            break
+        d = cands.distances(res.x)
+        if not (~prog.active & (d < cands.margins - 1e-6)).any():
+            break
+        active, x0 = prog.active | (d < cands.margins + ACTIVE_WINDOW), res.x
+    return prog, res
 
 
 def _stage(program: Program, options: SolveOptions, hessian: str | None = None) -> NlpResult:
@@ -133,17 +152,19 @@ def decode(program: Program, x: np.ndarray, modes: list[Mode]) -> Trajectory:
 def _interpolate(keys: np.ndarray, steps: int) -> np.ndarray:
     """Straight lines in joint space between consecutive keyframes, `steps` per segment."""
     pts = [keys[0]]
-    for a, b in zip(keys[:-1], keys[1:]):
+    for a, b in itertools.pairwise(keys):
         pts += [a + (b - a) * s / steps for s in range(1, steps + 1)]
     return np.concatenate(pts)
 
 
-def _perturbed(program: Program, x: np.ndarray, rng: np.random.Generator, scale: float = 0.01) -> np.ndarray:
+def _perturbed(world: World, x: np.ndarray, rng: np.random.Generator, scale: float = 0.01) -> np.ndarray:
     """Seeded noise on the free points (breaks the symmetry of straight lines through
-    obstacle centres), clipped to the bounds."""
+    obstacle centres), clipped to the joint limits."""
     noise = rng.normal(scale=scale, size=x.shape)
-    noise[: program.nq] = 0.0
-    return np.clip(x + noise, program.lbx, program.ubx)
+    noise[: world.nq] = 0.0
+    lo, hi = world.limits()
+    points = x.size // world.nq
+    return np.clip(x + noise, np.tile(lo, points), np.tile(hi, points))
 
 
 @dataclass

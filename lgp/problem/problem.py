@@ -58,7 +58,7 @@ def problem_files(path: str | Path) -> dict[str, Path]:
     files = {"problem": p if p.is_file() else folder / "problem.pddl", "scene": folder / "scene.yaml"}
     for key in files:
         if not files[key].is_file():
-            raise InputError(files[key], f"file not found (a problem folder needs problem.pddl and scene.yaml)")
+            raise InputError(files[key], "file not found (a problem folder needs problem.pddl and scene.yaml)")
     return files
 
 

@@ -21,7 +21,7 @@ def read_scene(path: str | Path) -> tuple[Scene, YamlDoc]:
     doc = YamlDoc(path)
     unknown = set(doc.data) - TOP_KEYS
     if unknown:
-        key = sorted(unknown)[0]
+        key = min(unknown)
         raise doc.error(f"unknown key (expected one of {', '.join(sorted(TOP_KEYS))})", key)
     robots = tuple(_robot(doc, name, spec) for name, spec in _section(doc, "robots", required=True).items())
     obstacles = tuple(_body(doc, "obstacles", n, s) for n, s in _section(doc, "obstacles").items())

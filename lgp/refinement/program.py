@@ -60,6 +60,8 @@ class Program:
     keep: list[Any] = field(default_factory=list)  # callbacks the expressions use
     curved: Any = None  # the rows g[:len(curved)] on their own (all but the distance rows)
     poses: tuple[Any, Any] | None = None  # (Pa, Pb) 12 × M: the distance rows are dist(Pa, Pb) − margins
+    candidates: Candidates | None = None
+    active: np.ndarray | None = None  # which candidates are rows of the program
 
     def q_of(self, x: np.ndarray) -> np.ndarray:
         """Joint array (N+1, nq) of a decision vector."""
@@ -74,6 +76,9 @@ DISTANCE_CAP = 0.2
 #: bodies allowed to touch (margin 0) keep this much between keyframes [m], so that the motion
 #: between check points cannot cut into them; at keyframes they may touch
 CONTACT_CLEARANCE = 0.002
+#: distance rows enter the program when within this of their margin at the warm start [m];
+#: after solving, rows left out are checked and the program re-solved with them if needed
+ACTIVE_WINDOW = 0.1
 
 
 class _Builder:
@@ -133,14 +138,43 @@ class _Builder:
         return ca.sumsqr(dq)
 
 
+@dataclass
+class Candidates:
+    """Every (pair, check point) distance row the program could hold; `distances(x)` [m]
+    evaluates them all, so rows left out of the program can be checked after solving."""
+
+    pa: Any
+    pb: Any
+    geoms_a: list[Any]
+    geoms_b: list[Any]
+    margins: np.ndarray
+    x: Any
+
+    def distances(self, x: np.ndarray) -> np.ndarray:
+        if not self.margins.size:
+            return np.zeros(0)
+        from lgp.geometry.distance import PairDistances
+
+        dist = PairDistances(self.geoms_a, self.geoms_b, name="all_pairs")
+        return np.array(ca.Function("all_pairs", [self.x], [dist(self.pa, self.pb)])(x)).ravel()
+
+    def near(self, x: np.ndarray, window: float) -> np.ndarray:
+        """Rows within `window` [m] of their margin at x."""
+        return self.distances(x) < self.margins + window
+
+
 def build_program(world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None],
-                  x0: np.ndarray | None = None) -> Program:
-    """Assemble the NLP of one skeleton; nothing is solved here."""
+                  x0: np.ndarray | None = None, active: np.ndarray | None = None) -> Program:
+    """Assemble the NLP of one skeleton; nothing is solved here. Distance rows: those in
+    `active` (a mask over the candidates), else those near at x0 (all without x0)."""
     b = _Builder(world, layout, modes, switches)
     b.rows += b.tracks.keyframe_rows()
     g, lbg, ubg, blocks, infeasible = _stack_rows(b)
     curved = g
-    pa, pb, margins, dist = _collisions(b)
+    cands = _collisions(b)
+    if active is None:
+        active = cands.near(x0, ACTIVE_WINDOW) if x0 is not None else np.ones(cands.margins.size, dtype=bool)
+    pa, pb, margins, dist = _select(cands, active)
     if dist is not None:
         g = ca.vertcat(g, dist(pa, pb).T - ca.DM(margins))
         blocks.append(Block("collisions", int(lbg.size), int(margins.size)))
@@ -151,7 +185,21 @@ def build_program(world: World, layout: Layout, modes: list[Mode], switches: lis
     frames = ca.Function("frames", [b.x], [b.body_matrix(("object", o), points) for o in b.tracks.objects])
     start = np.tile(world.q_start(), layout.points) if x0 is None else x0
     return Program(layout, b.nq, b.x, b.cost(), g, lbg, ubg, lbx, ubx, start, blocks, modes, switches,
-                   frames, b.tracks.objects, infeasible, [dist], curved, None if dist is None else (pa, pb))
+                   frames, b.tracks.objects, infeasible, [dist], curved, None if dist is None else (pa, pb),
+                   cands, active)
+
+
+def _select(cands: Candidates, active: np.ndarray) -> tuple[Any, Any, np.ndarray, Any]:
+    """The active rows' poses, margins and their batched distance callback (None if none)."""
+    from lgp.geometry.distance import PairDistances
+
+    idx = np.flatnonzero(active).tolist()
+    if not idx:
+        return None, None, np.zeros(0), None
+    margins = cands.margins[idx]
+    dist = PairDistances([cands.geoms_a[i] for i in idx], [cands.geoms_b[i] for i in idx],
+                         cap=float(margins.max()) + DISTANCE_CAP, name="collisions")
+    return cands.pa[:, idx], cands.pb[:, idx], margins, dist
 
 def _bounds(world: World, layout: Layout, modes: list[Mode]) -> tuple[np.ndarray, np.ndarray]:
     """Joint limits; q_0 fixed; fingers fixed per mode: open, or closed on the held object."""
@@ -188,12 +236,10 @@ def _active_pairs(b: _Builder, c: CheckPoint, cache: dict[int, list[Pair]]) -> d
     return active
 
 
-def _collisions(b: _Builder) -> tuple[Any, Any, np.ndarray, Any]:
-    """Poses (12 × M) of both bodies of every pair at every check point where it is active,
-    gathered pair by pair; their margins; one batched signed-distance callback. Pairs no
-    decision variable can move are left out."""
-    from lgp.geometry.distance import PairDistances
-
+def _collisions(b: _Builder) -> Candidates:
+    """Poses (12 × M) of both bodies of every pair at every check point where it must keep
+    apart, gathered pair by pair, with their margins. Pairs no decision variable can move are
+    left out (the start check covers them)."""
     cache: dict[int, list[Pair]] = {}
     where: dict[tuple, list[tuple[int, float]]] = {}
     for ci, c in enumerate(b.checks):
@@ -213,10 +259,8 @@ def _collisions(b: _Builder) -> tuple[Any, Any, np.ndarray, Any]:
         geoms_b += [b.world.shapes[rb]] * len(cs)
         margins += [m for _, m in hits]
     if not margins:
-        return None, None, np.zeros(0), None
-    cap = max(margins) + DISTANCE_CAP
-    dist = PairDistances(geoms_a, geoms_b, cap=cap, name="collisions")
-    return ca.horzcat(*blocks_a), ca.horzcat(*blocks_b), np.array(margins), dist
+        return Candidates(ca.MX(12, 0), ca.MX(12, 0), [], [], np.zeros(0), b.x)
+    return Candidates(ca.horzcat(*blocks_a), ca.horzcat(*blocks_b), geoms_a, geoms_b, np.array(margins), b.x)
 
 
 def _stack_rows(b: _Builder) -> tuple[Any, np.ndarray, np.ndarray, list[Block], list[str]]:

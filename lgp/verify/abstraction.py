@@ -12,9 +12,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from lgp.geometry.scene import Scene
+from lgp.geometry.world import World
 from lgp.logic.strips import Atom
 from lgp.refinement.declaration import Refinement
-from lgp.geometry.world import World
 from lgp.refinement.keyframes import Hand, grasp_residuals, surface
 from lgp.refinement.modes import Mode
 
