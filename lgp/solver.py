@@ -21,7 +21,7 @@ from lgp.problem import Problem
 from lgp.refinement.layout import Layout
 from lgp.refinement.modes import Mode, Switch
 from lgp.refinement.nlp import NlpOptions, NlpResult, solve_program
-from lgp.refinement.program import ACTIVE_WINDOW, Program, build_program
+from lgp.refinement.program import ACTIVE_WINDOW, Program, build_program, candidates
 from lgp.refinement.trajectory import Trajectory
 from lgp.verify.certificate import Certificate, certify
 
@@ -104,8 +104,9 @@ def _solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list
     """Solve with the distance rows near the warm start; if a row left out ends up violated,
     add the rows near the solution and solve again from it (at most three rounds)."""
     active = None
+    cands = candidates(world, layout, modes, switches)
     for _ in range(3):
-        prog = build_program(world, layout, modes, switches, x0=x0, active=active)
+        prog = build_program(world, layout, modes, switches, x0=x0, active=active, cands=cands)
         res = _stage(prog, options, hessian)
         cands = prog.candidates
         if not res.success or cands is None or prog.active is None or prog.active.all():

@@ -83,17 +83,23 @@ ACTIVE_WINDOW = 0.1
 
 class _Builder:
     """Collects constraint rows as MX expressions of x: kinematics is one mapped function over
-    all check points, bodies' poses are gathered from its output by index, not per column."""
+    the check points `used` (default all), bodies' poses are gathered from its output by index."""
 
-    def __init__(self, world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None]):
+    def __init__(self, world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None],
+                 used: list[int] | None = None):
         self.world, self.layout, self.modes, self.switches = world, layout, modes, switches
         self.nq = world.nq
         self.x = ca.MX.sym("x", self.nq * layout.points)
         self.q = ca.reshape(self.x, self.nq, layout.points)
         self.rows: list[tuple[str, Any, np.ndarray, np.ndarray]] = []
         self.checks = layout.check_points()
+        self.used = list(range(len(self.checks))) if used is None else used
+        self.local = {c: k for k, c in enumerate(self.used)}
         fks = robot_fk_functions(world)
-        self.fk = {r: fn.map(len(self.checks))(self._qc()[sl, :]) for r, (fn, sl) in fks.items()}
+        self.fk: dict[str, Any] = {}
+        if self.used:
+            qc = self._qc()[:, self.used]
+            self.fk = {r: fn.map(len(self.used))(qc[sl, :]) for r, (fn, sl) in fks.items()}
         self._grip_fn = {r: (gripper_function(world.robots[r]), sl) for r, (_, sl) in fks.items()}
         self._grip: dict[tuple[str, int], Any] = {}
         self.tracks = ObjectTrack(world, layout, modes, switches, self.gripper_column)
@@ -118,20 +124,31 @@ class _Builder:
             self._grip[(robot, i)] = fn(self.q[sl, i])
         return self._grip[(robot, i)]
 
-    def gripper_matrix(self, robot: str, cs: list[int]) -> Any:
-        return self.fk[robot][:, [c * self._stride(robot) for c in cs]]
+    def _gripper_at_used(self, robot: str, ks: list[int]) -> Any:
+        return self.fk[robot][:, [k * self._stride(robot) for k in ks]]
 
     def body_matrix(self, ref: tuple, cs: list[int]) -> Any:
-        """Pose columns of a body at check points cs."""
+        """Pose columns of a body at check points cs (all of them in `used`)."""
+        ks = [self.local[c] for c in cs]
         if ref[0] == "link":
             k = self._stride(ref[1])
-            return self.fk[ref[1]][:, [c * k + 1 + ref[2] for c in cs]]
+            return self.fk[ref[1]][:, [j * k + 1 + ref[2] for j in ks]]
         if ref[0] == "object":
             if ref[1] not in self._objects:
-                self._objects[ref[1]] = self.tracks.pose_matrix(ref[1], self.checks, self.gripper_matrix)
-            return self._objects[ref[1]][:, cs]
+                checks = [self.checks[c] for c in self.used]
+                self._objects[ref[1]] = self.tracks.pose_matrix(ref[1], checks, self._gripper_at_used)
+            return self._objects[ref[1]][:, ks]
         pose = self.world.scene.body(ref[1]).pose
         return ca.repmat(ca.DM(pose_column((pose[:3, :3], pose[:3, 3]))), 1, len(cs))
+
+    def object_frames(self) -> list[Any]:
+        """Per object, its 12 × (N+1) pose columns at the path points."""
+        checks = [self.checks[i] for i in range(self.layout.points)]
+
+        def grippers(robot: str, ks: list[int]) -> Any:
+            return ca.horzcat(*[self.gripper_column(robot, checks[k].index) for k in ks])
+
+        return [self.tracks.pose_matrix(o, checks, grippers) for o in self.tracks.objects]
 
     def cost(self) -> Any:
         dq = self.q[:, 1:] - self.q[:, :-1]
@@ -140,14 +157,16 @@ class _Builder:
 
 @dataclass
 class Candidates:
-    """Every (pair, check point) distance row the program could hold; `distances(x)` [m]
-    evaluates them all, so rows left out of the program can be checked after solving."""
+    """Every (pair, check point) distance row the program could hold, in a fixed order
+    (`keys[m] = (body_a, body_b, check)`); `distances(x)` [m] evaluates them all, so rows
+    left out of the program can be checked after solving."""
 
     pa: Any
     pb: Any
     geoms_a: list[Any]
     geoms_b: list[Any]
     margins: np.ndarray
+    keys: list[tuple]
     x: Any
 
     def distances(self, x: np.ndarray) -> np.ndarray:
@@ -163,43 +182,59 @@ class Candidates:
         return self.distances(x) < self.margins + window
 
 
+def candidates(world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None]) -> Candidates:
+    """All distance rows of a skeleton's program (kinematics at every check point)."""
+    return _collisions(_Builder(world, layout, modes, switches))
+
+
 def build_program(world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None],
-                  x0: np.ndarray | None = None, active: np.ndarray | None = None) -> Program:
-    """Assemble the NLP of one skeleton; nothing is solved here. Distance rows: those in
-    `active` (a mask over the candidates), else those near at x0 (all without x0)."""
-    b = _Builder(world, layout, modes, switches)
+                  x0: np.ndarray | None = None, active: np.ndarray | None = None,
+                  cands: Candidates | None = None) -> Program:
+    """Assemble the NLP of one skeleton; nothing is solved here. Distance rows: the candidates
+    in `active` (a mask), else those near at x0 (all without x0); kinematics is evaluated only
+    at the check points these rows need."""
+    cands = cands if cands is not None else candidates(world, layout, modes, switches)
+    if active is None:
+        active = cands.near(x0, ACTIVE_WINDOW) if x0 is not None else np.ones(cands.margins.size, dtype=bool)
+    idx = np.flatnonzero(active).tolist()
+    b = _Builder(world, layout, modes, switches, sorted({cands.keys[i][2] for i in idx}))
     b.rows += b.tracks.keyframe_rows()
     g, lbg, ubg, blocks, infeasible = _stack_rows(b)
     curved = g
-    cands = _collisions(b)
-    if active is None:
-        active = cands.near(x0, ACTIVE_WINDOW) if x0 is not None else np.ones(cands.margins.size, dtype=bool)
-    pa, pb, margins, dist = _select(cands, active)
+    pa, pb, margins, dist = _select(b, cands, idx)
     if dist is not None:
         g = ca.vertcat(g, dist(pa, pb).T - ca.DM(margins))
         blocks.append(Block("collisions", int(lbg.size), int(margins.size)))
         lbg = np.concatenate([lbg, np.zeros(margins.size)])
         ubg = np.concatenate([ubg, np.full(margins.size, np.inf)])
     lbx, ubx = _bounds(world, layout, modes)
-    points = list(range(layout.points))
-    frames = ca.Function("frames", [b.x], [b.body_matrix(("object", o), points) for o in b.tracks.objects])
+    frames = ca.Function("frames", [b.x], b.object_frames())
     start = np.tile(world.q_start(), layout.points) if x0 is None else x0
     return Program(layout, b.nq, b.x, b.cost(), g, lbg, ubg, lbx, ubx, start, blocks, modes, switches,
                    frames, b.tracks.objects, infeasible, [dist], curved, None if dist is None else (pa, pb),
                    cands, active)
 
 
-def _select(cands: Candidates, active: np.ndarray) -> tuple[Any, Any, np.ndarray, Any]:
-    """The active rows' poses, margins and their batched distance callback (None if none)."""
+def _select(b: _Builder, cands: Candidates, idx: list[int]) -> tuple[Any, Any, np.ndarray, Any]:
+    """Poses of the rows idx gathered pair by pair, margins, one batched distance callback."""
     from lgp.geometry.distance import PairDistances
 
-    idx = np.flatnonzero(active).tolist()
     if not idx:
         return None, None, np.zeros(0), None
-    margins = cands.margins[idx]
-    dist = PairDistances([cands.geoms_a[i] for i in idx], [cands.geoms_b[i] for i in idx],
+    groups: dict[tuple, list[int]] = {}
+    for i in idx:
+        groups.setdefault(cands.keys[i][:2], []).append(i)
+    blocks_a, blocks_b, order = [], [], []
+    for (ra, rb), rows in groups.items():
+        cs = [cands.keys[i][2] for i in rows]
+        blocks_a.append(b.body_matrix(ra, cs))
+        blocks_b.append(b.body_matrix(rb, cs))
+        order += rows
+    margins = cands.margins[order]
+    dist = PairDistances([cands.geoms_a[i] for i in order], [cands.geoms_b[i] for i in order],
                          cap=float(margins.max()) + DISTANCE_CAP, name="collisions")
-    return cands.pa[:, idx], cands.pb[:, idx], margins, dist
+    return ca.horzcat(*blocks_a), ca.horzcat(*blocks_b), margins, dist
+
 
 def _bounds(world: World, layout: Layout, modes: list[Mode]) -> tuple[np.ndarray, np.ndarray]:
     """Joint limits; q_0 fixed; fingers fixed per mode: open, or closed on the held object."""
@@ -247,7 +282,7 @@ def _collisions(b: _Builder) -> Candidates:
             continue  # q_0 is given; its validity is checked before solving
         for key, margin in _active_pairs(b, c, cache).items():
             where.setdefault(key, []).append((ci, margin))
-    blocks_a, blocks_b, geoms_a, geoms_b, margins = [], [], [], [], []
+    blocks_a, blocks_b, geoms_a, geoms_b, margins, keys = [], [], [], [], [], []
     for (ra, rb), hits in sorted(where.items(), key=repr):
         cs = [c for c, _ in hits]
         pa, pb = b.body_matrix(ra, cs), b.body_matrix(rb, cs)
@@ -258,9 +293,10 @@ def _collisions(b: _Builder) -> Candidates:
         geoms_a += [b.world.shapes[ra]] * len(cs)
         geoms_b += [b.world.shapes[rb]] * len(cs)
         margins += [m for _, m in hits]
+        keys += [(ra, rb, c) for c in cs]
     if not margins:
-        return Candidates(ca.MX(12, 0), ca.MX(12, 0), [], [], np.zeros(0), b.x)
-    return Candidates(ca.horzcat(*blocks_a), ca.horzcat(*blocks_b), geoms_a, geoms_b, np.array(margins), b.x)
+        return Candidates(ca.MX(12, 0), ca.MX(12, 0), [], [], np.zeros(0), [], b.x)
+    return Candidates(ca.horzcat(*blocks_a), ca.horzcat(*blocks_b), geoms_a, geoms_b, np.array(margins), keys, b.x)
 
 
 def _stack_rows(b: _Builder) -> tuple[Any, np.ndarray, np.ndarray, list[Block], list[str]]:
