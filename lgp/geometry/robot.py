@@ -38,6 +38,10 @@ KNOWN_HANDS: dict[str, tuple[str, ...]] = {
 class RobotError(LgpError):
     """A robot cannot be built as asked; the message lists what would be valid."""
 
+    def __init__(self, message: str, robot: str | None = None) -> None:
+        super().__init__(message)
+        self.robot = robot
+
 
 @lru_cache(maxsize=1)
 def robots_share_dir() -> Path:

@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from lgp.geometry.robot import Robot, load_robot
+from lgp.geometry.robot import Robot, RobotError, load_robot
 from lgp.geometry.scene import Body, Scene
 
 BodyRef = tuple  # ("link", robot, index) | ("object", name) | ("obstacle", name)
@@ -69,11 +69,20 @@ class World:
         return [(("link", robot, cp.first), ("link", robot, cp.second)) for cp in geom.collisionPairs]
 
 
+def _load(spec):  # type: ignore[no-untyped-def]
+    """`load_robot`, its error tagged with the robot's name."""
+    try:
+        return load_robot(spec)
+    except RobotError as e:
+        e.robot = spec.name
+        raise
+
+
 def build_world(scene: Scene) -> World:
     """Load every robot of `scene` and make coal shapes for links, obstacles and objects."""
     from lgp.geometry.shapes import make_shape
 
-    robots = {spec.name: load_robot(spec) for spec in scene.robots}
+    robots = {spec.name: _load(spec) for spec in scene.robots}
     world = World(scene, robots)
     start = 0
     for r in robots.values():

@@ -29,12 +29,18 @@ class Problem:
     refinement: Refinement
     params: dict[str, tuple[str, ...]]
     files: dict[str, str] = field(default_factory=dict)
+    robot_lines: dict[str, int | None] = field(default_factory=dict)
 
     @cached_property
     def world(self) -> World:
+        """The robots loaded; a robot that cannot be built is bad input in the scene file."""
+        from lgp.geometry.robot import RobotError
         from lgp.geometry.world import build_world
 
-        return build_world(self.scene)
+        try:
+            return build_world(self.scene)
+        except RobotError as e:
+            raise InputError(self.files.get("scene", self.path), str(e), self.robot_lines.get(e.robot or "")) from None
 
     def goal_reachable(self) -> bool:
         from lgp.logic.skeletons import goal_reachable
@@ -80,4 +86,5 @@ def load(path: str | Path) -> Problem:
     refinement = read_refinement(files["refinement"], params, arity)
     check_names(task, scene, refinement, doc)
     name = files["problem"].parent.name if files["problem"].name == "problem.pddl" else files["problem"].stem
-    return Problem(name, str(path), task, scene, refinement, params, {k: str(v) for k, v in files.items()})
+    lines = {r.name: doc.line("robots", r.name) for r in scene.robots}
+    return Problem(name, str(path), task, scene, refinement, params, {k: str(v) for k, v in files.items()}, lines)

@@ -135,7 +135,7 @@ def placement_rows(name: str, kind: str, obj: Body, obj_pose: Pose, frame: Pose,
     ]
     if kind == "stack":
         tol = np.full(2, stack_tol)
-        rows.append((f"{name}.centred", p_l[:2], -tol, tol))
+        return rows + [(f"{name}.centred", p_l[:2], -tol, tol)]
     corners = [r_l[:2, :2] @ ca.DM(c) + p_l[:2] for c in obj.footprint()]
     lo, hi = np.array(surf.region[:2]), np.array(surf.region[2:])
     rows.append((f"{name}.inside", ca.vertcat(*corners), np.tile(lo, 4), np.tile(hi, 4)))

@@ -193,7 +193,7 @@ def test_placement_rows_are_named_per_keyframe() -> None:
                           WORLD, GOAL, 0.005)
     assert [r[0] for r in rows] == [f"k2.place(panda,b1,goal).{n}" for n in ("on_surface", "upright", "inside")]
     rows = placement_rows("k4.stack", "stack", BOX, WORLD, WORLD, GOAL, 0.005)
-    assert names(rows) == ["on_surface", "upright", "centred", "inside"]
+    assert names(rows) == ["on_surface", "upright", "centred"]
 
 
 def test_box_resting_centred_in_the_region_holds() -> None:
@@ -282,11 +282,6 @@ def test_stack_4mm_off_centre_keeps_the_centred_row() -> None:
     assert "centred" not in stack(LOWER, [0.004, 0.0])
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "placement_rows adds the `inside` row for `stack` placements too, with the lower box's top "
-    "face as region, so on an equal-size box the footprint must coincide with it exactly: 4 mm off "
-    "centre violates `inside` by 4 mm although `centred` (stack_tolerance 5 mm) holds; the docstring "
-    "says footprint inside the region *or* centre within stack_tol for `stack`"))
 def test_stack_4mm_off_centre_on_an_equal_box_holds() -> None:
     assert stack(LOWER, [0.004, 0.0]) == []
 
@@ -310,10 +305,6 @@ def test_certificate_rests_on_for_stacks() -> None:
     assert not rests_on(scene, frames, "b1", "b0", 0.005)
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "abstraction.rests_on also requires the upper box's corners inside the lower box's top face "
-    "(±1 mm), so on an equal-size box a stack 4 mm off centre (within stack_tolerance 5 mm) is "
-    "not `on` geometrically"))
 def test_certificate_rests_on_equal_box_4mm_off_centre() -> None:
     scene, frames = _frames(LOWER, [0.004, 0.0])
     assert rests_on(scene, frames, "b1", "b0", 0.005)

@@ -28,7 +28,7 @@ from manipulation_helpers import MODELS, replace_once
 #: what each switch of the blocks domain puts at its keyframe
 GRASP_ROWS = ("grasp_down", "grasp_at", "grasp_faces")
 PLACE_ROWS = ("on_surface", "upright", "inside")
-STACK_ROWS = ("on_surface", "upright", "centred", "inside")
+STACK_ROWS = ("on_surface", "upright", "centred")
 
 
 @pytest.fixture(scope="module")
