@@ -16,7 +16,16 @@ from lgp.refinement.declaration import (
     SwitchDecl,
 )
 
-ROLE_KEYS = ("robot", "object", "support")
+ROLE_KEYS = ("robot", "to", "object", "support")
+#: every key a switch entry may have
+SWITCH_KEYS = ("switch", *ROLE_KEYS, "grasp", "placement")
+#: roles a switch kind needs, with what they name
+REQUIRED_ROLES: dict[str, dict[str, str]] = {
+    "grasp": {"object": "the object grasped"},
+    "release": {"object": "the object released", "support": "where the object is placed"},
+    "handover": {"object": "the object handed over", "robot": "the robot giving it",
+                 "to": "the robot receiving it"},
+}
 
 
 def read_refinement(path: str | Path, params: dict[str, tuple[str, ...]],
@@ -41,19 +50,23 @@ def _switch(doc: YamlDoc, name: str, entry: Any, params: dict[str, tuple[str, ..
         raise doc.error("expected a mapping with 'switch', 'object', ...", *keys)
     kind = entry.get("switch")
     _one_of(doc, kind, SWITCH_KINDS, *keys, "switch")
+    unknown = sorted(str(k) for k in entry if k not in SWITCH_KEYS)
+    if unknown:
+        raise doc.error(f"unknown key {unknown[0]!r} (keys: {', '.join(SWITCH_KEYS)})", *keys, unknown[0])
     for role in ROLE_KEYS:
         if role in entry and entry[role] not in params[name]:
             raise doc.error(f"{entry[role]!r} is not a parameter of {name} ({', '.join(params[name])})", *keys, role)
-    if "object" not in entry:
-        raise doc.error("missing 'object' (the parameter naming the object grasped or released)", *keys)
-    if kind == "release" and "support" not in entry:
-        raise doc.error("missing 'support' (the parameter naming where the object is placed)", *keys)
+    for role, what in REQUIRED_ROLES[str(kind)].items():
+        if role not in entry:
+            raise doc.error(f"missing {role!r} (the parameter naming {what})", *keys)
+    if kind == "handover" and entry["robot"] == entry["to"]:
+        raise doc.error("'robot' and 'to' must be different parameters", *keys, "to")
     grasp = entry.get("grasp", "point")
     placement = entry.get("placement", "region")
     _one_of(doc, grasp, GRASP_KINDS, *keys, "grasp")
     _one_of(doc, placement, PLACEMENT_KINDS, *keys, "placement")
     return SwitchDecl(name, str(kind), entry["object"], entry.get("robot"), entry.get("support"),
-                      str(grasp), str(placement))
+                      str(grasp), str(placement), entry.get("to"))
 
 
 def _fluent(doc: YamlDoc, predicate: str, entry: Any, arity: dict[str, int]) -> FluentDecl:

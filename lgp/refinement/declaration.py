@@ -8,8 +8,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-#: mode switches an action can make at its keyframe
-SWITCH_KINDS = ("grasp", "release")
+#: mode switches an action can make at its keyframe; `handover`: robot `robot` gives the object
+#: it holds to robot `to`, both grasping it at the keyframe
+SWITCH_KINDS = ("grasp", "release", "handover")
 #: how a gripper holds an object; `point` = the gripper point on the object's vertical axis
 GRASP_KINDS = ("point", "top", "side")
 #: how a released object rests; `stack` = centred on the box below within `stack_tolerance`
@@ -24,7 +25,8 @@ MEANINGS: dict[str, tuple[str, ...]] = {
 
 @dataclass(frozen=True)
 class SwitchDecl:
-    """Action schema `schema` makes a `kind` switch; roles name its parameters (`?b`)."""
+    """Action schema `schema` makes a `kind` switch; roles name its parameters (`?b`).
+    A handover's `robot` is the giver, `to` the receiver and `grasp` the receiver's grasp."""
 
     schema: str
     kind: str
@@ -33,6 +35,7 @@ class SwitchDecl:
     support: str | None = None
     grasp: str = "point"
     placement: str = "region"
+    to: str | None = None
 
 
 @dataclass(frozen=True)

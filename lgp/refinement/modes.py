@@ -3,7 +3,8 @@
 Mode m_k holds after k actions; action a_k switches m_k to m_{k+1} at keyframe k+1. Both the
 trajectory program and the certificate read the collision rules from here, so they agree on
 what may touch: a held object never collides with the hand that holds it, a resting object
-never with its support, and a hand never with the object it approaches or leaves.
+never with its support, and a hand never with the object it approaches or leaves. A handover
+is a release by the giver and a grasp by the receiver at one keyframe, the object in the air.
 """
 
 from __future__ import annotations
@@ -16,7 +17,8 @@ from lgp.refinement.declaration import Refinement
 
 @dataclass(frozen=True)
 class Switch:
-    """A ground mode switch: action `action` grasps or releases `object` at its keyframe."""
+    """A ground mode switch: action `action` grasps, releases or hands over `object` at its
+    keyframe; a handover's `robot` gives it to `to`, who holds it with `grasp`."""
 
     action: Action
     kind: str
@@ -25,6 +27,17 @@ class Switch:
     support: str | None
     grasp: str
     placement: str
+    to: str | None = None
+
+    @property
+    def taker(self) -> str | None:
+        """The robot whose hand closes on the object at the keyframe (None: none does)."""
+        return {"grasp": self.robot, "handover": self.to}.get(self.kind)
+
+    @property
+    def leaver(self) -> str | None:
+        """The robot whose hand lets go of the object at the keyframe (None: none does)."""
+        return self.robot if self.kind in ("release", "handover") else None
 
 
 @dataclass(frozen=True)
@@ -59,7 +72,8 @@ def ground_switch(refinement: Refinement, action: Action, params: tuple[str, ...
     value = dict(zip(params, action.args))
     robot = value[decl.robot] if decl.robot else default_robot
     support = value[decl.support] if decl.support else None
-    return Switch(action, decl.kind, robot, value[decl.object], support, decl.grasp, decl.placement)
+    to = value[decl.to] if decl.to else None
+    return Switch(action, decl.kind, robot, value[decl.object], support, decl.grasp, decl.placement, to)
 
 
 def initial_mode(refinement: Refinement, s0: State, objects: list[str]) -> Mode:
@@ -87,9 +101,9 @@ def next_mode(mode: Mode, switch: Switch | None) -> Mode:
     if switch is None:
         return mode
     held, resting, grasps = dict(mode.held), dict(mode.resting), dict(mode.grasps)
-    if switch.kind == "grasp":
+    if switch.taker is not None:
         resting.pop(switch.object, None)
-        held[switch.object] = switch.robot
+        held[switch.object] = switch.taker
         grasps[switch.object] = switch.grasp
     else:
         held.pop(switch.object, None)
@@ -109,12 +123,13 @@ def mode_sequence(m0: Mode, switches: list[Switch | None]) -> list[Mode]:
 
 def hand_exclusions(switches: list[Switch | None], modes: list[Mode], segment: int) -> set[tuple[str, str]]:
     """(robot, object) pairs whose hand may touch the object during segment j = `segment`
-    (from keyframe j to j+1): while held, while approached for a grasp, while left after a release."""
+    (from keyframe j to j+1): while held, while approached for a grasp or a handover, while left
+    after a release or a handover."""
     out = {(r, b) for b, r in modes[segment].held}
     ahead = switches[segment] if segment < len(switches) else None
-    if ahead is not None and ahead.kind == "grasp":
-        out.add((ahead.robot, ahead.object))
+    if ahead is not None and ahead.taker is not None:
+        out.add((ahead.taker, ahead.object))
     behind = switches[segment - 1] if segment >= 1 else None
-    if behind is not None and behind.kind == "release":
-        out.add((behind.robot, behind.object))
+    if behind is not None and behind.leaver is not None:
+        out.add((behind.leaver, behind.object))
     return out

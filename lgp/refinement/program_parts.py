@@ -3,6 +3,8 @@
 Object b in mode m_j is either at rest, at a world pose P_b^j, or held by robot r with a
 relative pose T_b^j = G_r(q_k)⁻¹ P_b^{j−1} fixed at the grasp keyframe k, so that its pose
 at any point of the segment is G_r(q) T_b^j. At a release keyframe k, P_b^k = G_r(q_k) T_b^{k−1}.
+At a handover keyframe k from robot r to robot s, T_b^k = G_s(q_k)⁻¹ G_r(q_k) T_b^{k−1}: the
+object does not move while it changes hands.
 """
 
 from __future__ import annotations
@@ -57,13 +59,19 @@ class ObjectTrack:
         after = dict(before)
         if sw is None:
             return after
-        grip = pose_from_column(self.gripper_column(sw.robot, point))
-        prev = before[sw.object]
-        if sw.kind == "grasp":
-            after[sw.object] = ("held", sw.robot, pose_column(compose(inverse(grip), pose_from_column(prev[1]))))
+        pose = self._pose_at(before[sw.object], point)
+        if sw.taker is not None:
+            grip = pose_from_column(self.gripper_column(sw.taker, point))
+            after[sw.object] = ("held", sw.taker, pose_column(compose(inverse(grip), pose)))
         else:
-            after[sw.object] = ("rest", pose_column(compose(grip, pose_from_column(prev[2]))))
+            after[sw.object] = ("rest", pose_column(pose))
         return after
+
+    def _pose_at(self, state: tuple, point: int) -> Any:
+        """World pose (R, p) at path point `point` of an object in `state` (resting or held)."""
+        if state[0] == "rest":
+            return pose_from_column(state[1])
+        return compose(pose_from_column(self.gripper_column(state[1], point)), pose_from_column(state[2]))
 
     def pose_matrix(self, obj: str, checks: list[CheckPoint], gripper_matrix: Callable[[str, list[int]], Any]) -> Any:
         """12 × len(checks) pose columns of `obj` at every check point, built per mode with one
@@ -93,14 +101,19 @@ class ObjectTrack:
             name = f"k{k}.{sw.action}"
             point = self.layout.keyframe(k)
             body = self.world.scene.body(sw.object)
-            if sw.kind == "grasp":
-                grip = pose_from_column(self.gripper_column(sw.robot, point))
-                obj = pose_from_column(self.state[k - 1][sw.object][1])
-                robot = self.world.robots[sw.robot]
-                rows += grasp_rows(name, sw.grasp, grip, body, obj, Hand(robot.spec.grasp_depth, robot.max_open))
+            if sw.taker is not None:
+                rows += self._grasp(name, sw, point, self.state[k - 1][sw.object])
             else:
                 rows += self._placement(name, k, sw, body)
         return rows
+
+    def _grasp(self, name: str, sw: Switch, point: int, before: tuple) -> Rows:
+        """The taker's grasp rows; a handover giver's grasp holds by construction (the object
+        keeps its pose relative to the giver's gripper since the giver took it)."""
+        grip = pose_from_column(self.gripper_column(str(sw.taker), point))
+        robot = self.world.robots[str(sw.taker)]
+        hand = Hand(robot.spec.grasp_depth, robot.max_open)
+        return grasp_rows(name, sw.grasp, grip, self.world.scene.body(sw.object), self._pose_at(before, point), hand)
 
     def _placement(self, name: str, k: int, sw: Switch, body: Any) -> Rows:
         surf = surface(self.world.scene, sw.support or "")

@@ -1,6 +1,7 @@
 """The certificate (seed §5): after solving, independently of the optimiser, check that
-s_k ⊆ Φ(q_k) at every keyframe, that objects move only as the modes allow, that the dense
-path is collision-free, and that every joint stays within its limits."""
+s_k ⊆ Φ(q_k) at every keyframe, that both hands grasp the object at a handover keyframe,
+that objects move only as the modes allow, that the dense path is collision-free, and that
+every joint stays within its limits."""
 
 from __future__ import annotations
 
@@ -11,7 +12,8 @@ from lgp.logic.strips import State
 from lgp.refinement.declaration import Refinement
 from lgp.refinement.modes import Switch
 from lgp.refinement.trajectory import Trajectory
-from lgp.verify.abstraction import holds
+from lgp.refinement.keyframes import Hand
+from lgp.verify.abstraction import grasped, holds
 from lgp.verify.motion import Poser, limits_ok, modes_ok, sweep
 
 
@@ -53,10 +55,28 @@ def keyframe_fluents(world: World, refinement: Refinement, traj: Trajectory, sta
     return Check("fluents", True, f"s_k ⊆ Φ(q_k) at all {len(states)} keyframes")
 
 
+def handover_grasps(world: World, traj: Trajectory, switches: list[Switch | None]) -> Check:
+    """At every handover keyframe the giver still grasps the object as it did before (the
+    receiver's grasp is `holding` in s_k, checked with the fluents)."""
+    poser = Poser(world)
+    handovers = [(k, sw) for k, sw in enumerate(switches, start=1) if sw is not None and sw.kind == "handover"]
+    for k, sw in handovers:
+        i = traj.keyframes[k]
+        poser.update(traj.q[i])
+        robot = world.robots[sw.robot]
+        hand = Hand(robot.spec.grasp_depth, robot.max_open)
+        kind = traj.modes[k - 1].grasp(sw.object)
+        if not grasped(world.scene, kind, hand, poser.gripper(sw.robot), traj.frames_at(i)[sw.object], sw.object):
+            return Check("handovers", False, f"keyframe {k}: {sw.robot} no longer grasps {sw.object} ({kind})")
+    return Check("handovers", True, f"both hands grasp the object at all {len(handovers)} handover keyframes")
+
+
 def certify(world: World, refinement: Refinement, traj: Trajectory, states: list[State],
             switches: list[Switch | None]) -> Certificate:
     """Run every check on a trajectory whose keyframes should realise `states`."""
     checks = [keyframe_fluents(world, refinement, traj, states)]
+    if any(sw is not None and sw.kind == "handover" for sw in switches):
+        checks.append(handover_grasps(world, traj, switches))
     checks.append(Check("modes", *modes_ok(world, traj)))
     checks.append(Check("limits", *limits_ok(world, traj.q)))
     sw = sweep(world, traj, switches)

@@ -1,0 +1,5 @@
+(define (problem panda-handover)
+  (:domain handover)
+  (:objects a b - robot b1 - movable table_a table_b goal - surface)
+  (:init (handempty a) (handempty b) (on b1 table_a))
+  (:goal (on b1 goal)))
