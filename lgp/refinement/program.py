@@ -23,7 +23,7 @@ from lgp.geometry.pose import pose_column
 from lgp.geometry.world import World
 from lgp.refinement.keyframes import grip_width
 from lgp.refinement.layout import CheckPoint, Layout
-from lgp.refinement.modes import Mode, Switch, hand_exclusions
+from lgp.refinement.modes import Mode, Switch, gripped, hand_exclusions
 from lgp.refinement.pairs import Pair, mode_pairs
 from lgp.refinement.program_parts import ObjectTrack, gripper_function, robot_fk_functions
 
@@ -207,7 +207,7 @@ def build_program(world: World, layout: Layout, modes: list[Mode], switches: lis
         blocks.append(Block("collisions", int(lbg.size), int(margins.size)))
         lbg = np.concatenate([lbg, np.zeros(margins.size)])
         ubg = np.concatenate([ubg, np.full(margins.size, np.inf)])
-    lbx, ubx = _bounds(world, layout, modes)
+    lbx, ubx = _bounds(world, layout, modes, switches)
     frames = ca.Function("frames", [b.x], b.object_frames())
     start = np.tile(world.q_start(), layout.points) if x0 is None else x0
     return Program(layout, b.nq, b.x, b.cost(), g, lbg, ubg, lbx, ubx, start, blocks, modes, switches,
@@ -236,16 +236,16 @@ def _select(b: _Builder, cands: Candidates, idx: list[int]) -> tuple[Any, Any, n
     return ca.horzcat(*blocks_a), ca.horzcat(*blocks_b), margins, dist
 
 
-def _bounds(world: World, layout: Layout, modes: list[Mode]) -> tuple[np.ndarray, np.ndarray]:
-    """Joint limits; q_0 fixed; fingers fixed per mode: open, or closed on the held object."""
+def _bounds(world: World, layout: Layout, modes: list[Mode],
+            switches: list[Switch | None]) -> tuple[np.ndarray, np.ndarray]:
+    """Joint limits; q_0 fixed; fingers fixed per point: open, or closed on the object gripped."""
     lo, hi = world.limits()
     lbx, ubx = np.tile(lo, (layout.points, 1)), np.tile(hi, (layout.points, 1))
     lbx[0] = ubx[0] = world.q_start()
     for i in range(1, layout.points):
-        mode = modes[layout.segments_of_point(i)[-1]]
+        held = gripped(modes, switches, layout.segments_of_point(i))
         for name, robot in world.robots.items():
-            held = [b for b, r in mode.held if r == name]
-            width = grip_width(world.scene.body(held[0])) if held else None
+            width = grip_width(world.scene.body(held[name])) if name in held else None
             for f in robot.finger_idx:
                 k = world.q_slices[name].start + f
                 lbx[i, k] = ubx[i, k] = hi[k] if width is None else min(width / len(robot.finger_idx), hi[k])

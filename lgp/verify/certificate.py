@@ -10,9 +10,9 @@ from dataclasses import dataclass
 from lgp.geometry.world import World
 from lgp.logic.strips import State
 from lgp.refinement.declaration import Refinement
+from lgp.refinement.keyframes import Hand
 from lgp.refinement.modes import Switch
 from lgp.refinement.trajectory import Trajectory
-from lgp.refinement.keyframes import Hand
 from lgp.verify.abstraction import grasped, holds
 from lgp.verify.motion import Poser, limits_ok, modes_ok, sweep
 
