@@ -1,44 +1,68 @@
-"""`lgp bench`: solve times of problems, median over repeats, for comparing against the
-numbers to beat (DESIGN.md). Not a test: these machines are shared and noisy."""
+"""`lgp bench`: per problem, the tree search's time to first and to best solution, skeletons
+tried, prefixes pruned and peak memory, and the best skeleton's keyframe and path solve
+times: medians over repeats, for comparing against the numbers to beat (DESIGN.md). Not a
+test: these machines are shared and noisy. Each problem runs in a fresh process, so its
+peak memory (max RSS) is its own."""
 
 from __future__ import annotations
 
+import multiprocessing
+import resource
 import statistics
 import time
+from concurrent.futures import ProcessPoolExecutor
+from typing import Any
+
+COLUMNS = ("first_s", "best_s", "total_s", "keyframes_s", "path_s", "certificate_s", "key_iter", "path_iter",
+           "cost", "skeletons", "keyframe_programs", "pruned")
 
 
-def bench_problem(path: str, repeat: int, seed: int) -> dict[str, float | str | int]:
-    """Median keyframe and path solve times [s] (build + IPOPT; no load, no certificate)."""
+def bench_problem(path: str, repeat: int, seed: int, top_k: int, budget: float) -> dict[str, Any]:
+    """Medians over `repeat` solves by search (after one warm-up solve), and the peak memory."""
     import lgp
 
     problem = lgp.load(path)
-    lgp.solve(problem, lgp.SolveOptions(seed=seed))  # warm caches: robot loading, imports
+    options = lgp.SolveOptions(seed=seed, top_k=top_k, budget_s=budget)
+    lgp.solve(problem, options)  # warm caches: robot loading, imports
     rows = []
     for _ in range(repeat):
         t0 = time.perf_counter()
-        result = lgp.solve(problem, lgp.SolveOptions(seed=seed))
+        result = lgp.solve(problem, options)
         total = time.perf_counter() - t0
-        best = result.best
-        if best is None:
-            return {"problem": problem.name, "status": result.status}
-        key, path_ = best.stages["keyframes"], best.stages["path"]
-        rows.append((best.times["keyframes_s"], best.times["path_s"], best.times.get("certificate_s", 0.0),
-                     total, key.iterations, path_.iterations, best.cost, len(result.candidates)))
-    med = [statistics.median(col) for col in zip(*rows)]
-    return {"problem": problem.name, "status": "solved", "keyframes_s": med[0], "path_s": med[1],
-            "certificate_s": med[2], "total_s": med[3], "key_iter": int(med[4]), "path_iter": int(med[5]),
-            "cost": med[6], "skeletons": int(med[7])}
+        if result.best is None:
+            return {"problem": problem.name, "status": result.status, "reason": result.reason}
+        rows.append(_row(result, total))
+    med = {k: statistics.median(r[k] for r in rows) for k in COLUMNS}
+    peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    return {"problem": problem.name, "status": "solved", "peak_mb": peak_mb} | med
 
 
-def run_bench(problems: list[str], repeat: int, seed: int) -> int:
-    head = f"{'problem':<18} {'keyframes':>10} {'path':>9} {'key+path':>9} {'iters':>8} {'cost':>8} {'certify':>8} {'total':>8}"
-    print(head + f"   (median of {repeat}, ms)")
+def _row(result, total: float) -> dict[str, float]:  # type: ignore[no-untyped-def]
+    best, s = result.best, result.search
+    return {"first_s": s["first_s"], "best_s": s["best_s"], "total_s": total,
+            "keyframes_s": best.times["keyframes_s"], "path_s": best.times["path_s"],
+            "certificate_s": best.times.get("certificate_s", 0.0), "key_iter": best.stages["keyframes"].iterations,
+            "path_iter": best.stages["path"].iterations, "cost": best.cost, "skeletons": s["skeletons"],
+            "keyframe_programs": s["keyframe_programs"], "pruned": s["pruned"]}
+
+
+def run_bench(problems: list[str], repeat: int, seed: int, top_k: int = 1, budget: float = 60.0) -> int:
+    print(f"{'problem':<20} {'first':>7} {'best':>7} {'keyframes':>9} {'path':>7} {'key+path':>8} {'iters':>8} "
+          f"{'cost':>7} {'certify':>7} {'tried':>5} {'kf-progs':>8} {'pruned':>6} {'peak MB':>7}"
+          f"   (median of {repeat}; times in ms; top-k {top_k})")
+    context = multiprocessing.get_context("spawn")
     for path in problems:
-        r = bench_problem(path, repeat, seed)
-        if r["status"] != "solved":
-            print(f"{r['problem']:<18} {r['status']}")
-            continue
-        k, p = float(r["keyframes_s"]) * 1e3, float(r["path_s"]) * 1e3
-        print(f"{r['problem']:<18} {k:>10.0f} {p:>9.0f} {k + p:>9.0f} {r['key_iter']:>3}/{r['path_iter']:<4} "
-              f"{float(r['cost']):>8.4f} {float(r['certificate_s']) * 1e3:>8.0f} {float(r['total_s']) * 1e3:>8.0f}")
+        with ProcessPoolExecutor(max_workers=1, mp_context=context) as pool:
+            r = pool.submit(bench_problem, path, repeat, seed, top_k, budget).result()
+        print(_line(r), flush=True)
     return 0
+
+
+def _line(r: dict[str, Any]) -> str:
+    if r["status"] != "solved":
+        return f"{r['problem']:<20} {r['status']}: {r['reason']}"
+    ms = {k: float(r[k]) * 1e3 for k in ("first_s", "best_s", "keyframes_s", "path_s", "certificate_s")}
+    return (f"{r['problem']:<20} {ms['first_s']:>7.0f} {ms['best_s']:>7.0f} {ms['keyframes_s']:>9.0f} "
+            f"{ms['path_s']:>7.0f} {ms['keyframes_s'] + ms['path_s']:>8.0f} {int(r['key_iter']):>3}/{int(r['path_iter']):<4} "
+            f"{float(r['cost']):>7.4f} {ms['certificate_s']:>7.0f} {int(r['skeletons']):>5} "
+            f"{int(r['keyframe_programs']):>8} {int(r['pruned']):>6} {float(r['peak_mb']):>7.0f}")

@@ -18,12 +18,14 @@ def _parser() -> argparse.ArgumentParser:
     s = sub.add_parser("solve", help="solve one problem (default: the bundled seed lab)")
     s.add_argument("problem", nargs="?", default=None, help="problem folder or problem.pddl")
     s.add_argument("--budget", type=float, default=60.0, help="wall-time budget [s]")
-    s.add_argument("--top-k", type=int, default=3, help="candidates kept in the result")
+    s.add_argument("--top-k", type=int, default=1, help="certified skeletons to find and rank by cost (failed ones listed too)")
     s.add_argument("--skeleton", help="solve this skeleton file instead of searching")
     s.add_argument("--json", help="write the result JSON here")
     s.add_argument("--html", help="write a self-contained meshcat animation here")
     s.add_argument("--seed", type=int, default=0, help="seed of the warm-start noise")
     s.add_argument("--save-skeleton", help="write the skeleton found to this skeleton file")
+    s.add_argument("--max-length", type=int, help="longest skeleton searched (default: shortest plan + 4)")
+    s.add_argument("--max-open", type=int, default=100_000, help="cap on open search nodes (bounds memory)")
     b = sub.add_parser("batch", help="solve many problems, one JSON line each")
     b.add_argument("problems", nargs="+", help="problem folders")
     b.add_argument("--jobs", type=int, default=1, help="problems solved in parallel")
@@ -34,6 +36,8 @@ def _parser() -> argparse.ArgumentParser:
     m.add_argument("problems", nargs="+", help="problem folders")
     m.add_argument("--repeat", type=int, default=5)
     m.add_argument("--seed", type=int, default=0)
+    m.add_argument("--top-k", type=int, default=1, help="certified skeletons each search finds")
+    m.add_argument("--budget", type=float, default=60.0, help="wall-time budget per solve [s]")
     return ap
 
 
@@ -49,7 +53,7 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "bench":
             from lgp.bench import run_bench
 
-            return run_bench(args.problems, args.repeat, args.seed)
+            return run_bench(args.problems, args.repeat, args.seed, args.top_k, args.budget)
     except LgpError as e:
         print(f"lgp: error: {e}", file=sys.stderr)
         return 2
@@ -68,7 +72,10 @@ def _solve(args: argparse.Namespace) -> int:
         _check_writable(out)
     problem = lgp.load(args.problem or DEFAULT_PROBLEM)
     t_load = time.perf_counter() - t0
-    options = lgp.SolveOptions(budget_s=args.budget, top_k=args.top_k, seed=args.seed)
+    if args.budget < 0 or args.top_k < 1 or args.max_open < 1 or (args.max_length is not None and args.max_length < 0):
+        raise lgp.InputError(None, "--budget must be ≥ 0, --top-k and --max-open ≥ 1, --max-length ≥ 0")
+    options = lgp.SolveOptions(budget_s=args.budget, top_k=args.top_k, seed=args.seed,
+                               max_length=args.max_length, max_open=args.max_open)
     skeleton = lgp.read_skeleton(args.skeleton, problem) if args.skeleton else None
     result = lgp.solve(problem, options, skeleton=skeleton)
     result.times["load_s"] = t_load

@@ -22,5 +22,17 @@ def print_result(problem: Problem, result: Result) -> None:
                 print(f"  {'ok  ' if c.ok else 'FAIL'} {c.name}: {c.detail}")
     times = result.times | (best.times if best else {})
     print("times     " + ", ".join(f"{k} {v * 1e3:.0f} ms" for k, v in times.items()))
-    for i, c in enumerate(result.candidates[:5]):
+    if result.search:
+        print("search    " + _search_line(result.search))
+    for i, c in enumerate(result.candidates[:6]):
         print(f"  candidate {i}: {c.status} cost {c.cost:.4g} {c.skeleton}" + (f" — {c.reason}" if c.reason else ""))
+
+
+def _search_line(s: dict) -> str:  # type: ignore[type-arg]
+    first = "-" if s["first_s"] is None else f"{s['first_s']:.2f} s"
+    best = "-" if s["best_s"] is None else f"{s['best_s']:.2f} s"
+    cap = f", open-node cap hit: {s['dropped']} dropped" if s["dropped"] else ""
+    return (f"{s['skeletons']} skeletons tried ({s['keyframe_programs']} keyframe programs, {s['paths']} paths), "
+            f"{s['pruned']} infeasible prefixes pruned ({s['skipped']} open nodes skipped), {s['expanded']} nodes "
+            f"expanded, open peak {s['open_peak']}{cap}, lengths ≤ {s['max_length']}; first solution {first}, "
+            f"best {best}" + (", tree exhausted" if s["exhausted"] else ""))

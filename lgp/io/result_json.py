@@ -38,7 +38,8 @@ def _objects(problem: Problem, sol: Solution) -> dict[str, Any]:
 
 
 def _candidate(sol: Solution) -> dict[str, Any]:
-    return {"skeleton": _skeleton(sol), "status": sol.status, "cost": _num(sol.cost), "reason": sol.reason}
+    return {"skeleton": _skeleton(sol), "status": sol.status, "cost": _num(sol.cost), "reason": sol.reason,
+            "failed_action": sol.failed_action}
 
 
 def _num(x: float) -> float | None:
@@ -49,7 +50,7 @@ def result_dict(problem: Problem, result: Result) -> dict[str, Any]:
     """One JSON object for one solved (or failed) problem."""
     out: dict[str, Any] = {"problem": problem.name, "path": problem.path, "status": result.status,
                            "reason": result.reason, "times": result.times,
-                           "candidates": [_candidate(c) for c in result.candidates]}
+                           "candidates": [_candidate(c) for c in result.candidates], "search": result.search}
     best = result.best
     if best is None or best.trajectory is None:
         return out | {"skeleton": None, "cost": None, "certified": False}

@@ -163,7 +163,7 @@ Node = TypeVar("Node", bound=Hashable)
 
 
 @dataclass(frozen=True)
-class _Space(Generic[Node]):
+class SearchSpace(Generic[Node]):
     """What the length-L search needs: successors, a lower bound h on d, and the state of a node."""
 
     root: Node
@@ -175,14 +175,14 @@ class _Space(Generic[Node]):
     """No skeleton is longer than this (None: unknown)."""
 
 
-def _graph_space(graph: StateGraph) -> _Space[int]:
+def _graph_space(graph: StateGraph) -> SearchSpace[int]:
     """Search over state ids with the exact distances; a skeleton visits distinct non-goal states."""
     dist = graph.distances
     longest = sum(1 for d in dist if d is not None and d > 0)
-    return _Space(0, graph.edges.__getitem__, dist.__getitem__, graph.states.__getitem__, longest)
+    return SearchSpace(0, graph.edges.__getitem__, dist.__getitem__, graph.states.__getitem__, longest)
 
 
-def _task_space(task: Task) -> _Space[State]:
+def _task_space(task: Task) -> SearchSpace[State]:
     """Search over states generated on the fly with the trivial bound h = 0 on goals, 1 elsewhere."""
     def expand(s: State) -> Iterator[tuple[Action, State]]:
         return ((a, successor(s, a)) for a in task.applicable_actions(s))
@@ -190,16 +190,16 @@ def _task_space(task: Task) -> _Space[State]:
     def bound(s: State) -> int:
         return 0 if task.goal.satisfied(s) else 1
 
-    return _Space(task.init, expand, bound, lambda s: s, None)
+    return SearchSpace(task.init, expand, bound, lambda s: s, None)
 
 
-def _space(task: Task, max_states: int) -> _Space:
+def search_space(task: Task, max_states: int = DEFAULT_MAX_STATES) -> SearchSpace:
     """The graph space if the reachable states fit in max_states, else the on-the-fly space."""
     graph = StateGraph.build(task, max_states)
     return _task_space(task) if graph.truncated else _graph_space(graph)
 
 
-def _of_length(space: _Space[Node], length: int) -> Iterator[Skeleton]:
+def _of_length(space: SearchSpace[Node], length: int) -> Iterator[Skeleton]:
     """Depth-first, in lexicographic signature order, all skeletons of exactly `length` actions.
 
     Returns (as the generator's value) whether a longer skeleton may exist: True iff some
@@ -244,7 +244,7 @@ def skeletons(
     Uses a StateGraph's exact goal distances; if it would exceed max_states states, falls back to
     iterative deepening without distances (same output, more search).
     """
-    space = _space(task, max_states)
+    space = search_space(task, max_states)
     first = space.bound(space.root)
     if first is None:
         return

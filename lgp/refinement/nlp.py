@@ -20,6 +20,7 @@ class NlpOptions:
     constr_tol: float = 1e-6
     hessian: str = "exact"  # exact | linear-distances (distance rows' curvature dropped) | limited-memory
     print_level: int = 0
+    wall_time: float | None = None  # [s] IPOPT stops after this (status Maximum_WallTime_Exceeded)
 
 
 @dataclass
@@ -108,4 +109,4 @@ def _ipopt_opts(options: NlpOptions) -> dict:
         "ipopt.constr_viol_tol": options.constr_tol,
         "ipopt.hessian_approximation": "limited-memory" if options.hessian == "limited-memory" else "exact",
         "ipopt.mu_strategy": "adaptive",
-    }
+    } | ({} if options.wall_time is None else {"ipopt.max_wall_time": max(options.wall_time, 1e-3)})

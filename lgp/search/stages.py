@@ -1,0 +1,186 @@
+"""The bounds of one skeleton, each an IPOPT solve: the keyframe program (all keyframes
+jointly, a lower bound on the path) and the full path warm-started from it, then the
+certificate. Every stage is a result that can be inspected, never an exception."""
+
+from __future__ import annotations
+
+import itertools
+import time
+import zlib
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from lgp.geometry.world import World
+from lgp.logic.skeletons import Skeleton
+from lgp.problem import Problem
+from lgp.refinement.layout import Layout
+from lgp.refinement.modes import Mode, Switch
+from lgp.refinement.nlp import NlpResult, solve_program
+from lgp.refinement.program import ACTIVE_WINDOW, Program, build_program, candidates
+from lgp.refinement.trajectory import Trajectory
+from lgp.search.blame import action_violations
+from lgp.search.options import SolveOptions
+from lgp.verify.certificate import Certificate, certify
+
+#: IPOPT statuses that mean the time ran out, not that the program is infeasible
+OUT_OF_TIME = ("Maximum_WallTime_Exceeded", "Maximum_CpuTime_Exceeded")
+
+
+@dataclass
+class Solution:
+    """One refined skeleton. `status`: solved (certified), infeasible (no trajectory found;
+    `failed_action` = index of the action whose constraints are violated most), uncertified
+    (IPOPT converged but the certificate fails), budget (time ran out)."""
+
+    skeleton: Skeleton
+    status: str
+    cost: float = float("nan")
+    reason: str = ""
+    trajectory: Trajectory | None = None
+    certificate: Certificate | None = None
+    stages: dict[str, NlpResult] = field(default_factory=dict)
+    times: dict[str, float] = field(default_factory=dict)
+    failed_action: int | None = None
+
+
+@dataclass
+class KeyframeBound:
+    """The keyframe program of a skeleton (or prefix): feasible or not, its keyframe joint
+    values q (T+1, nq), and which action it blames when infeasible."""
+
+    skeleton: Skeleton
+    result: NlpResult
+    q: np.ndarray
+    time_s: float
+    blame: int | None = None
+
+    @property
+    def feasible(self) -> bool:
+        return self.result.success
+
+    @property
+    def out_of_time(self) -> bool:
+        return self.result.status in OUT_OF_TIME
+
+    def reason(self) -> str:
+        r = self.result
+        at = "" if self.blame is None else f" at action {self.blame + 1} ({self.skeleton.actions[self.blame]})"
+        return f"keyframes infeasible{at} ({r.status}); worst: {r.worst} by {r.violation:.3g}"
+
+
+def skeleton_rng(skeleton: Skeleton, seed: int) -> np.random.Generator:
+    """Noise that depends on the seed and the skeleton only, not on the search order."""
+    return np.random.default_rng([seed, zlib.crc32(str(skeleton).encode())])
+
+
+def keyframe_bound(problem: Problem, skeleton: Skeleton, options: SolveOptions,
+                   q0: np.ndarray | None = None, deadline: float | None = None) -> KeyframeBound:
+    """Solve the keyframe program, warm-started from q0 (T+1, nq) or the start pose."""
+    t0 = time.perf_counter()
+    world = problem.world
+    switches, modes = problem.modes(skeleton)
+    layout = Layout(len(skeleton), 1, 0)
+    q0 = np.tile(world.q_start(), (layout.points, 1)) if q0 is None else q0
+    x0 = _perturbed(world, q0.ravel(), skeleton_rng(skeleton, options.seed))
+    prog, res = _solve_stage(world, layout, modes, switches, x0, options, "exact", deadline)
+    bound = KeyframeBound(skeleton, res, prog.q_of(res.x), 0.0)
+    if not res.success and len(skeleton):
+        bound.blame = int(np.argmax(action_violations(prog, res.x)))
+    bound.time_s = time.perf_counter() - t0
+    return bound
+
+
+def path_solution(problem: Problem, bound: KeyframeBound, options: SolveOptions,
+                  deadline: float | None = None) -> Solution:
+    """The full path warm-started from feasible keyframes, then its certificate."""
+    skeleton = bound.skeleton
+    sol = Solution(skeleton, "infeasible", stages={"keyframes": bound.result}, times={"keyframes_s": bound.time_s})
+    t1 = time.perf_counter()
+    world, opts = problem.world, problem.scene.options
+    switches, modes = problem.modes(skeleton)
+    layout = Layout(len(skeleton), opts.steps, opts.substeps)
+    x0 = _perturbed(world, _interpolate(bound.q, opts.steps), skeleton_rng(skeleton, options.seed + 1))
+    prog, path = _solve_stage(world, layout, modes, switches, x0, options, options.path_hessian, deadline)
+    sol.stages["path"] = path
+    sol.times["path_s"] = time.perf_counter() - t1
+    if not path.success:
+        sol.status = "budget" if path.status in OUT_OF_TIME else "infeasible"
+        sol.reason = f"path infeasible ({path.status}); worst: {path.worst} by {path.violation:.3g}"
+        sol.failed_action = int(np.argmax(action_violations(prog, path.x))) if len(skeleton) else None
+        return sol
+    return _certified(problem, sol, prog, path, modes, switches, time.perf_counter())
+
+
+def failed_keyframes(bound: KeyframeBound, reason: str | None = None) -> Solution:
+    """The Solution of a skeleton whose keyframe program failed."""
+    status = "budget" if bound.out_of_time else "infeasible"
+    return Solution(bound.skeleton, status, reason=reason or bound.reason(), stages={"keyframes": bound.result},
+                    times={"keyframes_s": bound.time_s}, failed_action=bound.blame)
+
+
+def _solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None],
+                 x0: np.ndarray, options: SolveOptions, hessian: str,
+                 deadline: float | None) -> tuple[Program, NlpResult]:
+    """Solve with the distance rows near the warm start; if a row left out ends up violated,
+    add the rows near the solution and solve again from it (at most three rounds). IPOPT
+    stops at the deadline."""
+    active = None
+    cands = candidates(world, layout, modes, switches)
+    for _ in range(3):
+        prog = build_program(world, layout, modes, switches, x0=x0, active=active, cands=cands)
+        wall = None if deadline is None else deadline - time.perf_counter()
+        res = solve_program(prog, replace(options.nlp, hessian=hessian, wall_time=wall))
+        cands = prog.candidates
+        if not res.success or cands is None or prog.active is None or prog.active.all():
+            break
+        d = cands.distances(res.x)
+        if not (~prog.active & (d < cands.margins - 1e-6)).any():
+            break
+        active, x0 = prog.active | (d < cands.margins + ACTIVE_WINDOW), res.x
+    return prog, res
+
+
+def _certified(problem: Problem, sol: Solution, prog: Program, res: NlpResult, modes: list[Mode],
+               switches: list[Switch | None], t0: float) -> Solution:
+    sol.trajectory = decode(prog, res.x, modes)
+    sol.certificate = certify(problem.world, problem.refinement, sol.trajectory, list(sol.skeleton.states), switches)
+    sol.cost = res.cost
+    sol.status = "solved" if sol.certificate.ok else "uncertified"
+    sol.reason = "" if sol.certificate.ok else "certificate " + sol.certificate.summary()
+    sol.times["certificate_s"] = time.perf_counter() - t0
+    return sol
+
+
+def decode(program: Program, x: np.ndarray, modes: list[Mode]) -> Trajectory:
+    """Joint values and object frames at every path point of a solved program."""
+    q = program.q_of(x)
+    outs = program.frames(x)
+    outs = [outs] if len(program.objects) == 1 else outs
+    frames = {}
+    for name, cols in zip(program.objects, outs):
+        cols = np.array(cols)
+        h = np.tile(np.eye(4), (cols.shape[1], 1, 1))
+        h[:, :3, :3] = cols[:9].T.reshape(-1, 3, 3).transpose(0, 2, 1)
+        h[:, :3, 3] = cols[9:].T
+        frames[name] = h
+    t = np.arange(program.layout.points) / program.layout.steps
+    return Trajectory(t, q, frames, program.layout.keyframes(), modes)
+
+
+def _interpolate(keys: np.ndarray, steps: int) -> np.ndarray:
+    """Straight lines in joint space between consecutive keyframes, `steps` per segment."""
+    pts = [keys[0]]
+    for a, b in itertools.pairwise(keys):
+        pts += [a + (b - a) * s / steps for s in range(1, steps + 1)]
+    return np.concatenate(pts)
+
+
+def _perturbed(world: World, x: np.ndarray, rng: np.random.Generator, scale: float = 0.01) -> np.ndarray:
+    """Seeded noise on the free points (breaks the symmetry of straight lines through
+    obstacle centres), clipped to the joint limits."""
+    noise = rng.normal(scale=scale, size=x.shape)
+    noise[: world.nq] = 0.0
+    lo, hi = world.limits()
+    points = x.size // world.nq
+    return np.clip(x + noise, np.tile(lo, points), np.tile(hi, points))

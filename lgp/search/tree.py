@@ -1,0 +1,82 @@
+"""The symbolic search tree: nodes are loop-free action prefixes from s_0, expanded
+best-first by f = g + h (g = actions so far, h = exact goal distance from the state graph),
+ties broken deeper first, then in the order the actions were generated: deterministic.
+
+A node whose state satisfies the goal is a leaf (a complete skeleton). The open list is
+capped: past `max_open` nodes the worst are dropped and the drop is counted, so memory
+stays bounded on domains whose trees explode.
+"""
+
+from __future__ import annotations
+
+import heapq
+from collections.abc import Hashable, Iterator
+from dataclasses import dataclass, field
+from itertools import count
+
+from lgp.logic.skeletons import SearchSpace, Skeleton
+from lgp.logic.strips import Action
+
+
+@dataclass(frozen=True)
+class Node:
+    """A prefix a_1..a_g through space nodes n_0..n_g, with h = bound(n_g)."""
+
+    actions: tuple[Action, ...]
+    path: tuple[Hashable, ...]
+    h: int
+
+    @property
+    def f(self) -> int:
+        return len(self.actions) + self.h
+
+    @property
+    def is_leaf(self) -> bool:
+        return self.h == 0
+
+
+@dataclass
+class Frontier:
+    """Open nodes of the tree; `dropped` counts nodes cut by the cap (reported, never silent)."""
+
+    space: SearchSpace
+    max_length: int
+    max_open: int
+    dropped: int = 0
+    peak: int = 0
+    _heap: list = field(default_factory=list)
+    _order: Iterator[int] = field(default_factory=count)
+
+    def __post_init__(self) -> None:
+        h = self.space.bound(self.space.root)
+        if h is not None and h <= self.max_length:
+            self.push(Node((), (self.space.root,), h))
+
+    def __len__(self) -> int:
+        return len(self._heap)
+
+    def push(self, node: Node) -> None:
+        heapq.heappush(self._heap, (node.f, -len(node.actions), next(self._order), node))
+        self.peak = max(self.peak, len(self._heap))
+        if len(self._heap) > self.max_open:
+            self._shrink()
+
+    def pop(self) -> Node | None:
+        return heapq.heappop(self._heap)[-1] if self._heap else None
+
+    def expand(self, node: Node) -> None:
+        """Push the children of node that can still reach the goal within max_length."""
+        for a, child in self.space.expand(node.path[-1]):
+            h = self.space.bound(child)
+            if h is None or child in node.path or len(node.actions) + 1 + h > self.max_length:
+                continue
+            self.push(Node(node.actions + (a,), node.path + (child,), h))
+
+    def skeleton(self, node: Node) -> Skeleton:
+        return Skeleton(node.actions, tuple(map(self.space.state, node.path)))
+
+    def _shrink(self) -> None:
+        keep = max(1, int(0.9 * self.max_open))
+        self.dropped += len(self._heap) - keep
+        self._heap = heapq.nsmallest(keep, self._heap)
+        heapq.heapify(self._heap)

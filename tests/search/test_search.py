@@ -1,0 +1,148 @@
+"""The tree search: symbolic order on tiny domains (exact), the open-node cap, pruning
+(an infeasible prefix is refined once and nothing below it ever is), ranking by cost,
+budget and seed behaviour on the blocked lab (a point robot: every solve is fast)."""
+
+from __future__ import annotations
+
+import time
+from collections import Counter
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import lgp
+from lgp.logic.pddl_reader import load_task
+from lgp.logic.skeletons import search_space, skeletons
+from lgp.search.tree import Frontier
+
+ROOT = Path(__file__).resolve().parents[2]
+TINY = ROOT / "models" / "tiny"
+BLOCKED = Path(__file__).resolve().parent / "data" / "lab_blocked"
+
+
+def leaves(task, max_length: int, max_open: int = 10_000) -> list[str]:  # type: ignore[no-untyped-def]
+    """The complete skeletons in the order the frontier pops them."""
+    frontier = Frontier(search_space(task), max_length, max_open)
+    out = []
+    while (node := frontier.pop()) is not None:
+        if node.is_leaf:
+            out.append(str(frontier.skeleton(node)))
+        else:
+            frontier.expand(node)
+    return out
+
+
+def test_best_first_order_on_the_sussman_anomaly_with_a_spare_block() -> None:
+    task = load_task(TINY / "blocks" / "domain.pddl", TINY / "blocks" / "problem4.pddl")
+    found = leaves(task, 8)
+    assert found == [
+        "unstack(c,a) ; putdown(c) ; pickup(b) ; stack(b,c) ; pickup(a) ; stack(a,b)",
+        "unstack(c,a) ; stack(c,d) ; pickup(b) ; stack(b,c) ; pickup(a) ; stack(a,b)",
+        # length 8: deeper nodes first, so the skeleton sharing the longest f-optimal prefix comes first
+        "unstack(c,a) ; putdown(c) ; pickup(a) ; stack(a,d) ; pickup(b) ; stack(b,c) ; unstack(a,d) ; stack(a,b)",
+        "pickup(b) ; stack(b,d) ; unstack(c,a) ; putdown(c) ; unstack(b,d) ; stack(b,c) ; pickup(a) ; stack(a,b)",
+    ]
+    longer = leaves(task, 10)
+    assert Counter(longer) == Counter(map(str, skeletons(task, 10)))  # the same skeletons, each once
+    lengths = [s.count(";") + 1 for s in longer]
+    assert lengths == sorted(lengths) == [6, 6, 8, 8, 10, 10, 10, 10, 10]
+
+
+def test_lab_has_one_leaf_and_a_too_short_limit_none() -> None:
+    task = load_task(TINY / "lab" / "domain.pddl", TINY / "lab" / "problem.pddl")
+    assert leaves(task, 2) == ["pick(r,box,table) ; place(r,box,shelf)"]
+    assert leaves(task, 1) == []
+
+
+def test_the_open_list_cap_drops_the_worst_nodes_and_counts_them() -> None:
+    task = load_task(TINY / "blocks" / "domain.pddl", TINY / "blocks" / "problem4.pddl")
+    frontier = Frontier(search_space(task), 10, max_open=5)
+    while (node := frontier.pop()) is not None:
+        if not node.is_leaf:
+            frontier.expand(node)
+        assert len(frontier) <= 5
+    assert frontier.dropped > 0 and frontier.peak <= 6
+
+
+@pytest.fixture(scope="module")
+def blocked():  # type: ignore[no-untyped-def]
+    return lgp.load(BLOCKED)
+
+
+@pytest.fixture(scope="module")
+def ranked(blocked):  # type: ignore[no-untyped-def]
+    from lgp.search.anytime import tree_search
+
+    from lgp.solver import check_start
+
+    check_start(blocked)
+    return tree_search(blocked, lgp.SolveOptions(top_k=3), time.perf_counter())
+
+
+def test_an_infeasible_prefix_is_refined_once_and_nothing_below_it_ever(ranked) -> None:  # type: ignore[no-untyped-def]
+    prefixes = [p for p, _ in ranked.trace]
+    assert len(prefixes) == len(set(prefixes))
+    pruned = []
+    for prefix, feasible in ranked.trace:
+        assert not any(prefix[: len(p)] == p for p in pruned), f"{prefix} refined below a pruned prefix"
+        if not feasible:
+            pruned.append(prefix)
+    assert ranked.stats.pruned == len(pruned) >= 2
+    # moving the plug onto the table (the box is there) is refuted once, as a prefix: its subtree is skipped
+    assert any(len(p) == 2 and str(p[1]) == "place(r,plug,table)" for p in pruned)
+    assert ranked.stats.skipped >= 1
+
+
+def test_the_shortest_skeleton_is_refuted_at_its_place_action(ranked) -> None:  # type: ignore[no-untyped-def]
+    first = ranked.failed[0]
+    assert str(first.skeleton) == "pick(r,box,table) ; place(r,box,shelf)"
+    assert first.status == "infeasible" and first.failed_action == 1
+    assert "keyframes infeasible at action 2 (place(r,box,shelf))" in first.reason
+
+
+def test_solved_skeletons_are_ranked_by_path_cost(ranked) -> None:  # type: ignore[no-untyped-def]
+    costs = [s.cost for s in ranked.solved]
+    assert len(costs) >= 2 and costs == sorted(costs)
+    assert all(s.status == "solved" and s.certificate.ok for s in ranked.solved)
+    assert ranked.stats.first_s <= ranked.stats.best_s
+    assert {str(s.skeleton) for s in ranked.solved} >= {
+        "pick(r,plug,shelf) ; place(r,plug,floor) ; pick(r,box,table) ; place(r,box,shelf)"}
+
+
+def test_result_lists_solved_then_failed_candidates(blocked) -> None:  # type: ignore[no-untyped-def]
+    result = lgp.solve(blocked, lgp.SolveOptions(top_k=2))
+    assert result.status == "solved" and result.best is result.candidates[0]
+    statuses = [c.status for c in result.candidates]
+    assert statuses[:2] == ["solved", "solved"] and "infeasible" in statuses[2:]
+    assert result.search["first_s"] is not None and result.search["skeletons"] >= 3
+
+
+@pytest.mark.parametrize("budget", [1.0, 2.0])
+def test_the_budget_is_kept_within_ten_percent(blocked, budget: float) -> None:  # type: ignore[no-untyped-def]
+    lgp.solve(blocked)  # robot, imports loaded
+    t0 = time.perf_counter()
+    result = lgp.solve(blocked, lgp.SolveOptions(top_k=10, budget_s=budget))
+    elapsed = time.perf_counter() - t0
+    assert elapsed <= 1.1 * budget + 0.02, elapsed
+    assert result.status in ("solved", "budget")
+
+
+def test_no_time_for_anything_is_a_budget_result(blocked) -> None:  # type: ignore[no-untyped-def]
+    result = lgp.solve(blocked, lgp.SolveOptions(budget_s=1e-6))
+    assert result.status == "budget" and result.best is None
+    assert "budget" in result.reason
+
+
+def test_the_same_seed_gives_the_same_result_and_another_seed_another_path(blocked) -> None:  # type: ignore[no-untyped-def]
+    runs = [lgp.solve(blocked, lgp.SolveOptions(top_k=2, seed=s)) for s in (3, 3, 4)]
+    a, b, c = runs
+    assert [str(x.skeleton) for x in a.candidates] == [str(x.skeleton) for x in b.candidates]
+    assert [x.status for x in a.candidates] == [x.status for x in b.candidates]
+    assert np.array_equal(a.best.trajectory.q, b.best.trajectory.q)
+    assert not np.array_equal(a.best.trajectory.q, c.best.trajectory.q)
+
+
+def test_a_length_limit_below_the_shortest_plan_is_infeasible_not_an_error(blocked) -> None:  # type: ignore[no-untyped-def]
+    result = lgp.solve(blocked, lgp.SolveOptions(max_length=1))
+    assert result.status == "infeasible" and "within 1 actions" in result.reason
