@@ -38,8 +38,9 @@ def check_start(problem: Problem) -> None:
         raise InputError(problem.scene.path, "; ".join(problems))
 
 
-def refine(problem: Problem, skeleton: Skeleton, options: SolveOptions = SolveOptions()) -> Solution:
+def refine(problem: Problem, skeleton: Skeleton, options: SolveOptions | None = None) -> Solution:
     """Keyframes, then path, then certificate, for one skeleton."""
+    options = options or SolveOptions()
     check_start(problem)
     return _refine(problem, skeleton, options, time.perf_counter() + options.budget_s)
 
@@ -66,9 +67,10 @@ class Result:
     search: dict[str, Any] = field(default_factory=dict)
 
 
-def solve(problem: Problem, options: SolveOptions = SolveOptions(), skeleton: Skeleton | None = None) -> Result:
+def solve(problem: Problem, options: SolveOptions | None = None, skeleton: Skeleton | None = None) -> Result:
     """The tree search (or the one skeleton given) until top_k skeletons are certified, the
     tree is exhausted or the budget is spent."""
+    options = options or SolveOptions()
     t0 = time.perf_counter()
     check_start(problem)
     if skeleton is None and not problem.goal_reachable():

@@ -62,9 +62,9 @@ def problem_files(path: str | Path) -> dict[str, Path]:
         raise InputError(p, "no such file or folder")
     folder = p if p.is_dir() else p.parent
     files = {"problem": p if p.is_file() else folder / "problem.pddl", "scene": folder / "scene.yaml"}
-    for key in files:
-        if not files[key].is_file():
-            raise InputError(files[key], "file not found (a problem folder needs problem.pddl and scene.yaml)")
+    for file in files.values():
+        if not file.is_file():
+            raise InputError(file, "file not found (a problem folder needs problem.pddl and scene.yaml)")
     return files
 
 

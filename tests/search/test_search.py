@@ -73,7 +73,6 @@ def blocked():  # type: ignore[no-untyped-def]
 @pytest.fixture(scope="module")
 def ranked(blocked):  # type: ignore[no-untyped-def]
     from lgp.search.anytime import tree_search
-
     from lgp.solver import check_start
 
     check_start(blocked)
