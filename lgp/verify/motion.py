@@ -16,6 +16,7 @@ from lgp.geometry.world import BodyRef, World
 from lgp.refinement.modes import Mode, Switch, hand_exclusions
 from lgp.refinement.pairs import Pair, mode_pairs
 from lgp.refinement.trajectory import Trajectory
+from lgp.verify.motion_bound import MotionBound
 
 
 @dataclass(frozen=True)
@@ -85,29 +86,85 @@ def _pairs(world: World, traj: Trajectory, switches: list[Switch | None], j: int
 
 def sweep(world: World, traj: Trajectory, switches: list[Switch | None],
           resolution: float = 0.005, contact_tol: float = 1e-4) -> SweepResult:
-    """Signed distances of every pair the modes forbid to touch, densely along the path."""
-    poser = Poser(world)
-    worst, where, clearance, n = np.inf, "", np.inf, 0
-    for i in range(len(traj.q) - 1):
-        j = min(traj.segment_of(i), len(traj.modes) - 1)
-        pairs = _pairs(world, traj, switches, j)
-        rel = _relative_poses(poser, traj, i, traj.modes[j])
+    """Signed distances of every pair the modes forbid to touch, densely along the path.
+
+    A pair is recomputed only when the motion since its last distance (MotionBound) could
+    have brought it below the smallest distance found so far, so the minimum reported is the
+    exact minimum over all samples, at a fraction of the distance calls."""
+    poser, bound = Poser(world), MotionBound(world)
+    state = _SweepState()
+    for j in range(len(traj.keyframes) - 1):
+        _sweep_segment(world, traj, switches, j, poser, bound, state, resolution)
+    return SweepResult(bool(state.worst >= -contact_tol), float(state.worst), state.where, state.n,
+                       float(state.clearance))
+
+
+class _SweepState:
+    """Running minimum, where it is, robot–obstacle clearance, distances computed."""
+
+    def __init__(self) -> None:
+        self.worst, self.where, self.clearance, self.n = np.inf, "", np.inf, 0
+
+    def floor(self, p: Pair) -> float:
+        """A pair whose lower bound stays above this cannot change what is reported."""
+        return min(self.worst, self.clearance) if _is_clearance(p) else self.worst
+
+
+def _is_clearance(p: Pair) -> bool:
+    return p.a[0] == "link" and p.b[0] == "obstacle"
+
+
+def _sweep_segment(world: World, traj: Trajectory, switches: list[Switch | None], j: int, poser: Poser,
+                   bound: MotionBound, state: _SweepState, resolution: float) -> None:
+    """Samples of segment j (keyframe j to j+1, the last one included at the path's end)."""
+    mode, pairs = traj.modes[j], _pairs(world, traj, switches, j)
+    first, last = traj.keyframes[j], traj.keyframes[j + 1]
+    rel = _relative_poses(poser, traj, first, mode)
+    holder = dict(mode.held)
+    reach = _reaches(world, bound, holder, rel)
+    slack = {p: -np.inf for p in pairs}
+    prev = traj.q[first]
+    for i in range(first, last):
         steps = max(1, int(np.ceil(np.abs(traj.q[i + 1] - traj.q[i]).max() / resolution)))
-        last = i == len(traj.q) - 2
-        for s in range(steps + (1 if last else 0)):
-            q = traj.q[i] + (traj.q[i + 1] - traj.q[i]) * (s / steps)
+        end = steps + (1 if i == len(traj.q) - 2 else 0)
+        for s in range(end):
             if i == 0 and s == 0:
                 continue  # the start is checked on its own
+            q = traj.q[i] + (traj.q[i + 1] - traj.q[i]) * (s / steps)
+            moved = {r: bound.step(r, q - prev, reach[r]) for r in world.robots}
+            prev = q
             poser.update(q)
             for p in pairs:
-                d = _distance(world, poser, traj, i, rel, p)
-                n += 1
-                if p.a[0] == "link" and p.b[0] == "obstacle":
-                    clearance = min(clearance, d)
-                if d < worst:
-                    worst, where = d, f"{_name(world, p.a)}–{_name(world, p.b)} at point {i}+{s}/{steps}"
-    ok = worst >= -contact_tol
-    return SweepResult(bool(ok), float(worst), where, n, float(clearance))
+                slack[p] -= _motion(p, moved, holder)
+                if slack[p] > state.floor(p):
+                    continue
+                slack[p] = d = _distance(world, poser, holder, rel, p)
+                state.n += 1
+                if _is_clearance(p):
+                    state.clearance = min(state.clearance, d)
+                if d < state.worst:
+                    state.worst, state.where = d, f"{_name(world, p.a)}–{_name(world, p.b)} at point {i}+{s}/{steps}"
+
+
+def _reaches(world: World, bound: MotionBound, holder: dict[str, str], rel: dict[str, np.ndarray]) -> dict[str, float]:
+    """Per robot, the reach of its bodies and of what it holds in this mode."""
+    from lgp.verify.motion_bound import shape_reach
+
+    out = {}
+    for r in world.robots:
+        held = [float(np.linalg.norm(rel[b][:3, 3])) + shape_reach(world.shapes[("object", b)])
+                for b, h in holder.items() if h == r]
+        out[r] = bound.holding(r, max(held)) if held else bound.reach[r]
+    return out
+
+
+def _motion(p: Pair, moved: dict[str, float], holder: dict[str, str]) -> float:
+    """Bound on how much closer the two bodies of p can have come over the last sample step."""
+    total = 0.0
+    for ref in (p.a, p.b):
+        robot = ref[1] if ref[0] == "link" else holder.get(ref[1]) if ref[0] == "object" else None
+        total += moved[robot] if robot is not None else 0.0
+    return total
 
 
 def _relative_poses(poser: Poser, traj: Trajectory, i: int, mode: Mode) -> dict[str, np.ndarray]:
@@ -130,8 +187,7 @@ def _pose(world: World, poser: Poser, mode_holder: dict[str, str], rel: dict[str
     return world.scene.body(ref[1]).pose
 
 
-def _distance(world: World, poser: Poser, traj: Trajectory, i: int, rel: dict[str, np.ndarray], p: Pair) -> float:
-    holder = dict(traj.modes[min(traj.segment_of(i), len(traj.modes) - 1)].held)
+def _distance(world: World, poser: Poser, holder: dict[str, str], rel: dict[str, np.ndarray], p: Pair) -> float:
     ha, hb = _pose(world, poser, holder, rel, p.a), _pose(world, poser, holder, rel, p.b)
     sample = signed_distance(world.shapes[p.a], (ha[:3, :3], ha[:3, 3]), world.shapes[p.b], (hb[:3, :3], hb[:3, 3]))
     return float(sample.d)
@@ -149,7 +205,7 @@ def start_distances(world: World, traj: Trajectory, switches: list[Switch | None
     rel = _relative_poses(poser, traj, 0, traj.modes[0])
     out = []
     for p in _pairs(world, traj, switches, 0):
-        d = _distance(world, poser, traj, 0, rel, p)
+        d = _distance(world, poser, dict(traj.modes[0].held), rel, p)
         if d < -tol:
             out.append(f"start in collision: {_name(world, p.a)} and {_name(world, p.b)} penetrate by {-d:.4f} m")
     return out

@@ -1,0 +1,74 @@
+"""The dense sweep's motion bound: no point of any body moves farther than it says (checked
+with Pinocchio on random steps of the Panda), and skipping pairs on it leaves the reported
+minimum distance and clearance exactly those of the exhaustive sweep."""
+
+from __future__ import annotations
+
+import itertools
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import lgp
+from lgp.verify import motion
+from lgp.verify.motion_bound import MotionBound
+
+MODELS = Path(__file__).resolve().parents[2] / "models"
+
+
+@pytest.fixture(scope="module")
+def panda_world():  # type: ignore[no-untyped-def]
+    return lgp.load(MODELS / "panda_pick_place").world
+
+
+def _corner_points(robot, data, gdata) -> np.ndarray:  # type: ignore[no-untyped-def]
+    """World positions of the local AABB corners of every geometry (points on or beyond the shapes)."""
+    pts = []
+    for g, placement in zip(robot.geometry.geometryObjects, gdata.oMg):
+        g.geometry.computeLocalAABB()
+        box = g.geometry.aabb_local
+        lo, hi = np.array(box.min_), np.array(box.max_)
+        for c in itertools.product(*zip(lo, hi)):
+            pts.append(placement.act(np.array(c)))
+    return np.array(pts)
+
+
+def test_no_geometry_point_moves_more_than_the_bound(panda_world) -> None:  # type: ignore[no-untyped-def]
+    robot = panda_world.robots["panda"]
+    bound = MotionBound(panda_world)
+    data, gdata = robot.model.createData(), robot.geometry.createData()
+    rng = np.random.default_rng(0)
+    lo, hi = panda_world.limits()
+    worst_ratio = 0.0
+    for _ in range(200):
+        q = rng.uniform(lo, hi)
+        dq = rng.normal(scale=0.004, size=q.shape)
+        pts = []
+        for x in (q, q + dq):
+            pin.framesForwardKinematics(robot.model, data, x)
+            pin.updateGeometryPlacements(robot.model, data, robot.geometry, gdata)
+            pts.append(_corner_points(robot, data, gdata))
+        moved = np.linalg.norm(pts[1] - pts[0], axis=1).max()
+        limit = bound.step("panda", dq, bound.reach["panda"])
+        assert moved <= limit
+        worst_ratio = max(worst_ratio, moved / limit)
+    assert worst_ratio > 0.05  # the bound is not vacuous
+
+
+def test_a_point_robot_moves_by_its_prismatic_steps() -> None:
+    world = lgp.load(MODELS / "seed_lab").world
+    bound = MotionBound(world)
+    assert bound.step("r", np.array([0.003, -0.004]), bound.reach["r"]) == pytest.approx(0.007)
+
+
+def test_skipping_pairs_keeps_the_exact_minimum(monkeypatch, panda_world) -> None:  # type: ignore[no-untyped-def]
+    problem = lgp.load(MODELS / "panda_pick_place")
+    sol = lgp.solve(problem).best
+    switches, _ = problem.modes(sol.skeleton)
+    fast = motion.sweep(problem.world, sol.trajectory, switches)
+    monkeypatch.setattr(MotionBound, "step", lambda self, robot, dq, reach: np.inf)
+    full = motion.sweep(problem.world, sol.trajectory, switches)
+    assert (fast.worst, fast.clearance, fast.where) == (full.worst, full.clearance, full.where)
+    assert fast.samples < full.samples / 2
