@@ -1,0 +1,7 @@
+(define (problem panda-tower5)
+  (:domain blocks)
+  (:objects panda - robot b1 b2 b3 b4 b5 - movable table spot - surface)
+  (:init (handempty panda)
+         (on b1 table) (on b2 table) (on b3 table) (on b4 table) (on b5 table)
+         (clear b1) (clear b2) (clear b3) (clear b4) (clear b5))
+  (:goal (and (on b1 spot) (on b2 b1) (on b3 b2) (on b4 b3) (on b5 b4))))
