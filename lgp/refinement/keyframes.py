@@ -127,15 +127,15 @@ def grasp_rows(name: str, kind: str, gripper: Pose, obj: Body, obj_pose: Pose, h
 def placement_rows(name: str, kind: str, obj: Body, obj_pose: Pose, frame: Pose, surf: Surface,
                    stack_tol: float) -> Rows:
     """Object resting on a surface given in `frame`: bottom face on it, upright, footprint inside
-    the region (`region`) or centre within `stack_tol` of the frame's origin (`stack`)."""
+    the region (`region`) or centre within `stack_tol` of the frame's origin, horizontally
+    (`stack`: the squared distance ≤ stack_tol²)."""
     r_l, p_l = compose((frame[0].T, -(frame[0].T @ frame[1])), obj_pose)
     rows: Rows = [
         (f"{name}.on_surface", p_l[2] - obj.half_height() - surf.height, np.zeros(1), np.zeros(1)),
         (f"{name}.upright", ca.vertcat(r_l[0, 2], r_l[1, 2], r_l[2, 2]), np.array([0, 0, 0.5]), np.array([0, 0, np.inf])),
     ]
-    if kind == "stack":
-        tol = np.full(2, stack_tol)
-        return rows + [(f"{name}.centred", p_l[:2], -tol, tol)]
+    if kind == "stack":  # centre within stack_tol of the lower box's axis: a disc, not a square
+        return rows + [(f"{name}.centred", ca.sumsqr(p_l[:2]), np.array([-np.inf]), np.array([stack_tol**2]))]
     corners = [r_l[:2, :2] @ ca.DM(c) + p_l[:2] for c in obj.footprint()]
     lo, hi = np.array(surf.region[:2]), np.array(surf.region[2:])
     rows.append((f"{name}.inside", ca.vertcat(*corners), np.tile(lo, 4), np.tile(hi, 4)))

@@ -18,7 +18,9 @@ class NlpOptions:
     max_iter: int = 300
     tol: float = 1e-6
     constr_tol: float = 1e-6
-    hessian: str = "exact"  # exact | linear-distances (distance rows' curvature dropped) | limited-memory
+    # exact | linear-distances (distances linear in the poses, pose curvature kept) |
+    # flat-distances (distance rows linear in q: no curvature at all) | limited-memory
+    hessian: str = "exact"
     print_level: int = 0
     wall_time: float | None = None  # [s] IPOPT stops after this (status Maximum_WallTime_Exceeded)
 
@@ -55,9 +57,10 @@ def solve_program(program: Program, options: NlpOptions = NlpOptions()) -> NlpRe
         return NlpResult(False, "structurally infeasible: " + program.infeasible[0], 0, float("nan"),
                          float("inf"), program.infeasible[0].split(":")[0], 0.0, program.x0)
     opts = _ipopt_opts(options)
-    if options.hessian == "linear-distances":
-        opts["hess_lag"] = hessian_of_lagrangian(program)
-    solver = ca.nlpsol("refine", "ipopt", {"x": program.x, "f": program.f, "g": program.g}, opts)
+    rows = expanded(program)
+    if options.hessian in ("linear-distances", "flat-distances"):
+        opts["hess_lag"] = hessian_of_lagrangian(program, rows, options.hessian == "linear-distances")
+    solver = ca.nlpsol("refine", "ipopt", nlp_problem(program, rows), opts)
     out = solver(x0=program.x0, lbx=program.lbx, ubx=program.ubx, lbg=program.lbg, ubg=program.ubg)
     stats = solver.stats()
     x = np.array(out["x"]).ravel()
@@ -67,18 +70,37 @@ def solve_program(program: Program, options: NlpOptions = NlpOptions()) -> NlpRe
                      viol, worst, time.perf_counter() - t0, x)
 
 
-def hessian_of_lagrangian(program: Program) -> ca.Function:
+def expanded(program: Program) -> ca.Function:
+    """x -> (f, named rows) as an SX function: evaluated and differentiated far faster than
+    the MX graph, and small enough to build in milliseconds (the pose columns of the distance
+    rows stay MX: expanded, they take seconds to differentiate)."""
+    curved = program.curved if program.curved is not None else ca.MX(0, 1)
+    return ca.Function("rows", [program.x], [program.f, curved]).expand()
+
+
+def nlp_problem(program: Program, rows: ca.Function) -> dict[str, ca.MX]:
+    """{x, f, g} with g = (named rows, dist(Pa, Pb) − margins), in the program's row order."""
+    x = program.x
+    f, g = rows(x)
+    if program.poses is not None:
+        pa, pb = program.poses
+        g = ca.vertcat(g, program.keep[0](pa, pb).T - ca.DM(program.margins))
+    return {"x": x, "f": f, "g": g}
+
+
+def hessian_of_lagrangian(program: Program, rows: ca.Function, pose_curvature: bool = True) -> ca.Function:
     """triu ∇²(σ f + Σ λ_i g_i), with each signed distance taken as linear in the poses of its
     two bodies (d ≈ d₀ + ∂d/∂P ΔP, the envelope theorem's gradient) but the curvature of the
     poses in q kept: ∇² λ_d d(P(x)) ≈ ∇²_x (W · P(x)), W = (∂d/∂P)ᵀ λ_d held fixed. Each part
-    is differentiated on its own small graph, which builds in milliseconds, not seconds."""
+    is differentiated on its own graph: the named rows as SX, the poses as MX."""
     x = program.x
-    lam_f = ca.MX.sym("lam_f")
-    lam_g = ca.MX.sym("lam_g", program.g.shape[0])
-    n = 0 if program.curved is None else program.curved.shape[0]
-    lagrangian = lam_f * program.f + (ca.dot(lam_g[:n], program.curved) if n else 0)
-    h = ca.hessian(lagrangian, x)[0]
-    if program.poses is not None:
+    nx, n = x.shape[0], rows.size1_out(1)
+    xs, lam_fs, lam_cs = ca.SX.sym("x", nx), ca.SX.sym("lam_f"), ca.SX.sym("lam_c", n)
+    f_s, c_s = rows(xs)
+    h_rows = ca.Function("h_rows", [xs, lam_fs, lam_cs], [ca.hessian(lam_fs * f_s + ca.dot(lam_cs, c_s), xs)[0]])
+    lam_f, lam_g = ca.MX.sym("lam_f"), ca.MX.sym("lam_g", program.g.shape[0])
+    h = h_rows(x, lam_f, lam_g[:n])
+    if program.poses is not None and pose_curvature:
         h += _distance_curvature(program, x, lam_g[n:])
     return ca.Function("hess_lag", [x, ca.MX.sym("p", 0), lam_f, lam_g], [ca.triu(h)],
                        ["x", "p", "lam_f", "lam_g"], ["triu_hess_gamma_x_x"])

@@ -62,6 +62,7 @@ class Program:
     poses: tuple[Any, Any] | None = None  # (Pa, Pb) 12 × M: the distance rows are dist(Pa, Pb) − margins
     candidates: Candidates | None = None
     active: np.ndarray | None = None  # which candidates are rows of the program
+    margins: np.ndarray | None = None  # of the distance rows
 
     def q_of(self, x: np.ndarray) -> np.ndarray:
         """Joint array (N+1, nq) of a decision vector."""
@@ -212,7 +213,7 @@ def build_program(world: World, layout: Layout, modes: list[Mode], switches: lis
     start = np.tile(world.q_start(), layout.points) if x0 is None else x0
     return Program(layout, b.nq, b.x, b.cost(), g, lbg, ubg, lbx, ubx, start, blocks, modes, switches,
                    frames, b.tracks.objects, infeasible, [dist], curved, None if dist is None else (pa, pb),
-                   cands, active)
+                   cands, active, margins if dist is not None else None)
 
 
 def _select(b: _Builder, cands: Candidates, idx: list[int]) -> tuple[Any, Any, np.ndarray, Any]:

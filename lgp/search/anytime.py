@@ -94,6 +94,8 @@ def _evaluate(problem: Problem, bounds: PrefixBounds, skeleton: Skeleton, option
         prefix = bounds.keyframes(Skeleton(skeleton.actions[: i + 1], skeleton.states[: i + 2]))
         if not prefix.feasible and not prefix.out_of_time:
             reason += f"; so is its prefix up to action {i + 1}: that subtree is pruned"
+        elif prefix.feasible:
+            reason += f"; its prefix up to action {i + 1} alone is feasible: the conflict is with later actions"
     return failed_keyframes(bound, reason)
 
 

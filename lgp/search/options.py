@@ -21,4 +21,5 @@ class SolveOptions:
     max_open: int = 100_000
     seed: int = 0
     nlp: NlpOptions = field(default_factory=NlpOptions)
-    path_hessian: str = "linear-distances"  # building the exact one costs seconds on long paths
+    keyframe_hessian: str = "linear-distances"
+    path_hessian: str = "flat-distances"  # cheapest per iteration; building the exact one costs seconds

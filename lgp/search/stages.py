@@ -83,7 +83,7 @@ def keyframe_bound(problem: Problem, skeleton: Skeleton, options: SolveOptions,
     layout = Layout(len(skeleton), 1, 0)
     q0 = np.tile(world.q_start(), (layout.points, 1)) if q0 is None else q0
     x0 = _perturbed(world, q0.ravel(), skeleton_rng(skeleton, options.seed))
-    prog, res = _solve_stage(world, layout, modes, switches, x0, options, "exact", deadline)
+    prog, res = _solve_stage(world, layout, modes, switches, x0, options, options.keyframe_hessian, deadline)
     bound = KeyframeBound(skeleton, res, prog.q_of(res.x), 0.0)
     if not res.success and len(skeleton):
         bound.blame = int(np.argmax(action_violations(prog, res.x)))
@@ -93,21 +93,37 @@ def keyframe_bound(problem: Problem, skeleton: Skeleton, options: SolveOptions,
 
 def path_solution(problem: Problem, bound: KeyframeBound, options: SolveOptions,
                   deadline: float | None = None) -> Solution:
-    """The full path warm-started from feasible keyframes, then its certificate."""
+    """The full path warm-started from feasible keyframes, then its certificate. A path whose
+    only fault is a collision between its check points (a corner cut) is solved once more
+    from itself with `REPAIR_SUBSTEPS` times the check points per step."""
     skeleton = bound.skeleton
     sol = Solution(skeleton, "infeasible", stages={"keyframes": bound.result}, times={"keyframes_s": bound.time_s})
     t1 = time.perf_counter()
     world, opts = problem.world, problem.scene.options
-    switches, modes = problem.modes(skeleton)
-    layout = Layout(len(skeleton), opts.steps, opts.substeps)
     x0 = _perturbed(world, _interpolate(bound.q, opts.steps), skeleton_rng(skeleton, options.seed + 1))
-    prog, path = _solve_stage(world, layout, modes, switches, x0, options, options.path_hessian, deadline)
-    sol.stages["path"] = path
+    sol = _path(problem, sol, Layout(len(skeleton), opts.steps, opts.substeps), x0, options, deadline, t1)
+    if sol.status == "uncertified" and [c.name for c in sol.certificate.failures()] == ["collisions"]:
+        dense = Layout(len(skeleton), opts.steps, (opts.substeps + 1) * REPAIR_SUBSTEPS - 1)
+        repaired = _path(problem, replace(sol, stages=dict(sol.stages)), dense, sol.stages["path"].x, options,
+                         deadline, t1, "path_dense")
+        sol = repaired if repaired.status == "solved" else sol
+    return sol
+
+
+#: check points per step of the repair solve, relative to the scene's
+REPAIR_SUBSTEPS = 3
+
+
+def _path(problem: Problem, sol: Solution, layout: Layout, x0: np.ndarray, options: SolveOptions,
+          deadline: float | None, t1: float, stage: str = "path") -> Solution:
+    switches, modes = problem.modes(sol.skeleton)
+    prog, path = _solve_stage(problem.world, layout, modes, switches, x0, options, options.path_hessian, deadline)
+    sol.stages[stage] = path
     sol.times["path_s"] = time.perf_counter() - t1
     if not path.success:
         sol.status = "budget" if path.status in OUT_OF_TIME else "infeasible"
-        sol.reason = f"path infeasible ({path.status}); worst: {path.worst} by {path.violation:.3g}"
-        sol.failed_action = int(np.argmax(action_violations(prog, path.x))) if len(skeleton) else None
+        sol.reason = f"{stage} infeasible ({path.status}); worst: {path.worst} by {path.violation:.3g}"
+        sol.failed_action = int(np.argmax(action_violations(prog, path.x))) if len(sol.skeleton) else None
         return sol
     return _certified(problem, sol, prog, path, modes, switches, time.perf_counter())
 

@@ -39,7 +39,7 @@ def rests_on(scene: Scene, frames: dict[str, np.ndarray], obj: str, support: str
     if local[2, 2] < np.cos(tol.tilt):
         return False
     if surf.body is not None and surf.body in frames:  # stacked: centred on the box below
-        return bool(np.abs(local[:2, 3]).max() <= stack_tol + 1e-4)
+        return bool(np.linalg.norm(local[:2, 3]) <= stack_tol + 1e-4)
     corners = body.footprint() @ local[:2, :2].T + local[:2, 3]
     lo, hi = np.array(surf.region[:2]) - tol.position, np.array(surf.region[2:]) + tol.position
     return bool((corners >= lo).all() and (corners <= hi).all())

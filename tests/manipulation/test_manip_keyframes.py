@@ -273,8 +273,9 @@ def test_stack_holds_centred_and_fails_6mm_off_centre(lower: Body) -> None:
 
 def test_stack_4mm_off_centre_on_a_bigger_box_holds() -> None:
     assert stack(BIG, [0.004, 0.0]) == []
-    assert stack(BIG, [-0.004, 0.004]) == []
-    assert stack(BIG, [0.0045, -0.0045]) == []  # the tolerance is per axis of the lower box's frame
+    assert stack(BIG, [-0.0028, 0.0028]) == []
+    assert stack(BIG, [0.0035, -0.0035]) == []  # 4.95 mm: inside the 5 mm disc
+    assert "centred" in stack(BIG, [0.0045, -0.0045])  # 6.4 mm off: within ±5 mm per axis, not in the disc
 
 
 def test_stack_4mm_off_centre_keeps_the_centred_row() -> None:

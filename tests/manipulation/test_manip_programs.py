@@ -80,7 +80,7 @@ def test_tower_blocks_are_named_after_keyframe_and_action(programs, kind: str) -
     assert prog.infeasible == []
     sizes = {b.name.rsplit(".", 1)[-1]: b.size for b in prog.blocks}
     assert sizes == {"grasp_down": 3, "grasp_at": 3, "grasp_faces": 1, "on_surface": 1, "upright": 3,
-                     "centred": 2, "inside": 8, "collisions": prog.block("collisions").size}
+                     "centred": 1, "inside": 8, "collisions": prog.block("collisions").size}
     assert sum(b.size for b in prog.blocks) == prog.g.shape[0] == prog.lbg.size
     c = prog.block("collisions")
     assert c.start + c.size == prog.g.shape[0] and c.size > 100

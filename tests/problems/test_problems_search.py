@@ -87,7 +87,7 @@ def test_tower5_is_stacked(solved_file) -> None:  # type: ignore[no-untyped-def]
     assert abs(p1[2] - half["b1"] - spot.height) < 1e-3
     for below, above in itertools.pairwise(TOWER5):
         local = final[below][:3, :3].T @ (final[above][:3, 3] - final[below][:3, 3])
-        assert np.abs(local[:2]).max() <= 5e-3 + 1e-6, (below, above, local)
+        assert np.linalg.norm(local[:2]) <= 5e-3 + 1e-6, (below, above, local)
         gap = local[2] - half[above] - half[below]
         assert abs(gap) <= 1e-3, (below, above, gap)
     for b in TOWER5:
@@ -96,11 +96,6 @@ def test_tower5_is_stacked(solved_file) -> None:  # type: ignore[no-untyped-def]
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(
-    strict=False,
-    reason="the stack tolerance is a ±5 mm square in the lower box's frame; the "
-    "optimum sits at its corner (7.1 mm), every level leaning the same way",
-)
 def test_tower5_centres_within_5mm_horizontally(solved_file) -> None:  # type: ignore[no-untyped-def]
     _, final = _tower_final(solved_file)
     for below, above in itertools.pairwise(TOWER5):
