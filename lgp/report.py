@@ -10,17 +10,18 @@ def print_result(problem: Problem, result: Result) -> None:
     print(f"problem   {problem.name} ({problem.path})")
     print(f"status    {result.status}" + (f": {result.reason}" if result.reason else ""))
     best = result.best
-    if best is not None:
-        print(f"skeleton  {best.skeleton}")
-        print(f"cost      {best.cost:.6g}")
-        for name, st in best.stages.items():
+    shown = best if best is not None else (result.candidates[0] if result.candidates else None)
+    if shown is not None:
+        print(f"skeleton  {shown.skeleton}" + ("" if best is not None else f" (first tried: {shown.status})"))
+        print(f"cost      {shown.cost:.6g}")
+        for name, st in shown.stages.items():
             print(f"  {name:<10} {st.status}, {st.iterations} iterations, cost {st.cost:.4g}, "
                   f"violation {st.violation:.1e}, {st.time_s * 1e3:.0f} ms")
-        if best.certificate is not None:
-            print(f"certificate {best.certificate.summary()}")
-            for c in best.certificate.checks:
-                print(f"  {'ok  ' if c.ok else 'FAIL'} {c.name}: {c.detail}")
-    times = result.times | (best.times if best else {})
+    if best is not None and best.certificate is not None:
+        print(f"certificate {best.certificate.summary()}")
+        for c in best.certificate.checks:
+            print(f"  {'ok  ' if c.ok else 'FAIL'} {c.name}: {c.detail}")
+    times = result.times | (shown.times if shown else {})
     print("times     " + ", ".join(f"{k} {v * 1e3:.0f} ms" for k, v in times.items()))
     if result.search:
         print("search    " + _search_line(result.search))

@@ -82,12 +82,12 @@ def solve(problem: Problem, options: SolveOptions | None = None, skeleton: Skele
         out.out_of_time = sol.status == "budget"
     else:
         out = tree_search(problem, options, t0)
-    return _result(problem, out, time.perf_counter() - t0, options.top_k)
+    return _result(problem, out, time.perf_counter() - t0, options.top_k, searched=skeleton is None)
 
 
-def _result(problem: Problem, out: SearchOutcome, total: float, top_k: int) -> Result:
+def _result(problem: Problem, out: SearchOutcome, total: float, top_k: int, searched: bool) -> Result:
     ranked = out.solved[:top_k] + out.failed[:top_k]
-    search = out.stats.as_dict()
+    search = out.stats.as_dict() if searched else {}
     if out.solved:
         return Result(problem.name, "solved", "", out.solved[0], ranked, {"total_s": total}, search)
     status = "budget" if out.out_of_time else "infeasible"

@@ -10,6 +10,9 @@ import numpy as np
 
 from lgp.refinement.program import Program
 
+#: IPOPT stops short of optimality whose last iterate is still a solution if it is feasible
+FEASIBLE_STOPS = ("Maximum_Iterations_Exceeded", "Solved_To_Acceptable_Level")
+
 
 @dataclass(frozen=True)
 class NlpOptions:
@@ -27,8 +30,9 @@ class NlpOptions:
 
 @dataclass
 class NlpResult:
-    """Outcome of one IPOPT run: `success` means IPOPT converged and the worst violation is
-    within tolerance; `worst` names the block of the worst violated row."""
+    """Outcome of one IPOPT run: `success` means IPOPT converged (or stopped at its iteration
+    limit, FEASIBLE_STOPS) and the worst violation is within tolerance; `worst` names the
+    block of the worst violated row."""
 
     success: bool
     status: str
@@ -65,7 +69,7 @@ def solve_program(program: Program, options: NlpOptions = NlpOptions()) -> NlpRe
     stats = solver.stats()
     x = np.array(out["x"]).ravel()
     viol, worst = violation(program, np.array(out["g"]).ravel())
-    ok = bool(stats["success"]) and viol <= 10 * options.constr_tol
+    ok = (bool(stats["success"]) or stats["return_status"] in FEASIBLE_STOPS) and viol <= 10 * options.constr_tol
     return NlpResult(ok, str(stats["return_status"]), int(stats["iter_count"]), float(out["f"]),
                      viol, worst, time.perf_counter() - t0, x)
 

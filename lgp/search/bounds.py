@@ -8,6 +8,7 @@ feasible prefix's keyframes warm-start the programs of the skeletons below it.
 from __future__ import annotations
 
 from collections import Counter
+from dataclasses import replace
 
 import numpy as np
 
@@ -24,7 +25,8 @@ class PrefixBounds:
     """The cache of keyframe bounds by action prefix, and the set of pruned prefixes."""
 
     def __init__(self, problem: Problem, options: SolveOptions, deadline: float) -> None:
-        self.problem, self.options, self.deadline = problem, options, deadline
+        nlp = replace(options.nlp, max_iter=min(options.nlp.max_iter, options.search_keyframe_iter))
+        self.problem, self.options, self.deadline = problem, replace(options, nlp=nlp), deadline
         self.cache: dict[Prefix, KeyframeBound] = {}
         self.refined: Counter[Prefix] = Counter()
         self.pruned: set[Prefix] = set()

@@ -6,6 +6,17 @@ from dataclasses import dataclass, field
 
 from lgp.refinement.nlp import NlpOptions
 
+#: measured (lgp bench, 3 seeds): flat-distances is faster on paths of ≤ 549 variables (pick-place,
+#: wall, tower-3, ceiling), linear-distances twice as fast on tower-5's 1359
+AUTO_FLAT_VARIABLES = 1000
+
+
+def path_hessian(mode: str, variables: int) -> str:
+    """The Hessian mode of a path program of `variables` decision variables."""
+    if mode != "auto":
+        return mode
+    return "flat-distances" if variables <= AUTO_FLAT_VARIABLES else "linear-distances"
+
 
 @dataclass(frozen=True)
 class SolveOptions:
@@ -22,4 +33,7 @@ class SolveOptions:
     seed: int = 0
     nlp: NlpOptions = field(default_factory=NlpOptions)
     keyframe_hessian: str = "linear-distances"
-    path_hessian: str = "flat-distances"  # cheapest per iteration; building the exact one costs seconds
+    search_keyframe_iter: int = 150  # IPOPT iterations before the search calls a keyframe program infeasible
+    # auto: flat-distances (cheapest per iteration) up to AUTO_FLAT_VARIABLES decision variables,
+    # linear-distances above (fewer iterations pay on long paths); the exact one costs seconds to build
+    path_hessian: str = "auto"

@@ -20,7 +20,7 @@ from lgp.refinement.nlp import NlpResult, solve_program
 from lgp.refinement.program import ACTIVE_WINDOW, Program, build_program, candidates
 from lgp.refinement.trajectory import Trajectory
 from lgp.search.blame import action_violations
-from lgp.search.options import SolveOptions
+from lgp.search.options import SolveOptions, path_hessian
 from lgp.verify.certificate import Certificate, certify
 
 #: IPOPT statuses that mean the time ran out, not that the program is infeasible
@@ -117,7 +117,8 @@ REPAIR_SUBSTEPS = 3
 def _path(problem: Problem, sol: Solution, layout: Layout, x0: np.ndarray, options: SolveOptions,
           deadline: float | None, t1: float, stage: str = "path") -> Solution:
     switches, modes = problem.modes(sol.skeleton)
-    prog, path = _solve_stage(problem.world, layout, modes, switches, x0, options, options.path_hessian, deadline)
+    hessian = path_hessian(options.path_hessian, layout.points * problem.world.nq)
+    prog, path = _solve_stage(problem.world, layout, modes, switches, x0, options, hessian, deadline)
     sol.stages[stage] = path
     sol.times["path_s"] = time.perf_counter() - t1
     if not path.success:

@@ -14,10 +14,9 @@ from pathlib import Path
 
 import pytest
 import yaml
+from manipulation_helpers import MODELS, assert_input_error, lgp_cli, replace_once
 
 from lgp.viz.recording import embedded_commands
-
-from manipulation_helpers import MODELS, assert_input_error, lgp_cli, replace_once
 
 TOWER = MODELS / "panda_tower3"
 PICK_PLACE = MODELS / "panda_pick_place"

@@ -12,12 +12,11 @@ from __future__ import annotations
 import casadi as ca
 import numpy as np
 import pytest
+from manipulation_helpers import MODELS
 
-from lgp.geometry.scene import Body, Scene, Support
+from lgp.geometry.scene import Body, Scene
 from lgp.refinement.keyframes import Hand, Surface, grasp_residuals, grip_width, placement_rows, surface
 from lgp.verify.abstraction import rests_on
-
-from manipulation_helpers import MODELS
 
 BOX = Body("b1", "box", (0.05, 0.05, 0.05), np.eye(4))
 LONG = Body("long", "box", (0.04, 0.08, 0.05), np.eye(4))  # narrower along x

@@ -16,14 +16,13 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 import pytest
+from manipulation_helpers import MODELS, replace_once
 
 import lgp
 from lgp.logic.skeletons import skeletons
 from lgp.refinement.layout import Layout
 from lgp.refinement.nlp import solve_program
 from lgp.refinement.program import build_program
-
-from manipulation_helpers import MODELS, replace_once
 
 #: what each switch of the blocks domain puts at its keyframe
 GRASP_ROWS = ("grasp_down", "grasp_at", "grasp_faces")

@@ -11,12 +11,11 @@ import coal
 import numpy as np
 import pinocchio as pin
 import pytest
+from manipulation_helpers import PROBLEMS, gripper_pose
 
 from lgp.geometry.robot import resolve_model_files
 from lgp.io.result_json import result_dict
 from lgp.refinement.keyframes import Hand, grasp_residuals
-
-from manipulation_helpers import PROBLEMS, gripper_pose
 
 PANDA_PROBLEMS = ("panda_pick_place", "panda_tower3", "panda_wall")
 GRIPPERS = {"panda": "panda_hand_tcp", "ur5": "suction"}
