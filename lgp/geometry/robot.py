@@ -9,7 +9,7 @@ from __future__ import annotations
 import os
 import site
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cached_property, lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -79,6 +79,13 @@ class Robot:
     @property
     def name(self) -> str:
         return self.spec.name
+
+    @cached_property
+    def kinematics(self):  # type: ignore[no-untyped-def]
+        """The CasADi kinematics of the model, one per robot so its FK functions are built once."""
+        from lgp.geometry.kinematics import Kinematics
+
+        return Kinematics(self.model)
 
     @property
     def max_open(self) -> float:

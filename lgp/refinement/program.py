@@ -173,10 +173,16 @@ class Candidates:
     def distances(self, x: np.ndarray) -> np.ndarray:
         if not self.margins.size:
             return np.zeros(0)
-        from lgp.geometry.distance import PairDistances
+        return np.array(self._evaluator()(x)).ravel()
 
-        dist = PairDistances(self.geoms_a, self.geoms_b, name="all_pairs")
-        return np.array(ca.Function("all_pairs", [self.x], [dist(self.pa, self.pb)])(x)).ravel()
+    def _evaluator(self) -> ca.Function:
+        """x -> all candidate distances, built on first use (its callback kept alive here)."""
+        if not hasattr(self, "_all"):
+            from lgp.geometry.distance import PairDistances
+
+            self._dist = PairDistances(self.geoms_a, self.geoms_b, name="all_pairs")
+            self._all = ca.Function("all_pairs", [self.x], [self._dist(self.pa, self.pb)])
+        return self._all
 
     def near(self, x: np.ndarray, window: float) -> np.ndarray:
         """Rows within `window` [m] of their margin at x."""

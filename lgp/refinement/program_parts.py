@@ -15,7 +15,6 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from lgp.geometry.kinematics import Kinematics
 from lgp.geometry.pose import compose, inverse, pose_column, pose_from_column
 from lgp.geometry.world import World
 from lgp.refinement.keyframes import Hand, Rows, grasp_rows, placement_rows, surface
@@ -27,7 +26,7 @@ def robot_fk_functions(world: World) -> dict[str, tuple[ca.Function, slice]]:
     """Per robot: q_r -> 12 × (1 + G) pose columns [gripper, collision geometries...]."""
     out = {}
     for name, robot in world.robots.items():
-        kin = Kinematics(robot.model)
+        kin = robot.kinematics
         frames: list[int] = [robot.gripper_frame]
         offsets: list[Any] = [None]
         for g in robot.geometry.geometryObjects:
@@ -40,7 +39,7 @@ def robot_fk_functions(world: World) -> dict[str, tuple[ca.Function, slice]]:
 
 def gripper_function(robot: Any) -> ca.Function:
     """q_r -> pose column of the robot's gripper frame."""
-    return Kinematics(robot.model).function([robot.gripper_frame])
+    return robot.kinematics.function([robot.gripper_frame])
 
 
 class ObjectTrack:
