@@ -100,7 +100,7 @@ class _Builder:
         self.fk: dict[str, Any] = {}
         if self.used:
             qc = self._qc()[:, self.used]
-            self.fk = {r: fn.map(len(self.used))(qc[sl, :]) for r, (fn, sl) in fks.items()}
+            self.fk = {r: ca.horzcat(*[fn(qc[sl, j]) for j in range(len(self.used))]) for r, (fn, sl) in fks.items()}
         self._grip_fn = {r: (gripper_function(world.robots[r]), sl) for r, (_, sl) in fks.items()}
         self._grip: dict[tuple[str, int], Any] = {}
         self.tracks = ObjectTrack(world, layout, modes, switches, self.gripper_column)
@@ -171,16 +171,19 @@ class Candidates:
     x: Any
 
     def distances(self, x: np.ndarray) -> np.ndarray:
+        """Every candidate's distance [m] at x (capped beyond margin + ACTIVE_WINDOW + 5 cm)."""
         if not self.margins.size:
             return np.zeros(0)
         return np.array(self._evaluator()(x)).ravel()
 
     def _evaluator(self) -> ca.Function:
-        """x -> all candidate distances, built on first use (its callback kept alive here)."""
+        """x -> all candidate distances, capped above the active window (bounding spheres skip
+        the far pairs), built on first use (its callback kept alive here)."""
         if not hasattr(self, "_all"):
             from lgp.geometry.distance import PairDistances
 
-            self._dist = PairDistances(self.geoms_a, self.geoms_b, name="all_pairs")
+            cap = float(self.margins.max()) + ACTIVE_WINDOW + 0.05  # farther pairs only need to be far
+            self._dist = PairDistances(self.geoms_a, self.geoms_b, cap=cap, name="all_pairs")
             self._all = ca.Function("all_pairs", [self.x], [self._dist(self.pa, self.pb)])
         return self._all
 
