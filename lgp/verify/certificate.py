@@ -80,8 +80,10 @@ def certify(world: World, refinement: Refinement, traj: Trajectory, states: list
     checks.append(Check("modes", *modes_ok(world, traj)))
     checks.append(Check("limits", *limits_ok(world, traj.q)))
     sw = sweep(world, traj, switches)
-    detail = (f"min distance {sw.worst:.4f} m ({sw.where}) over {sw.samples} dense checks; "
-              f"robot–obstacle clearance {sw.clearance:.4f} m")
+    detail = (f"min distance {sw.worst:.4f} m ({sw.where}) over {sw.samples} distance evaluations, "
+              f"continuous between samples; robot–obstacle clearance {sw.clearance:.4f} m")
+    if sw.open_steps:
+        detail += f"; {sw.open_steps} steps between samples could not be settled"
     checks.append(Check("collisions", sw.ok, detail))
     return Certificate(tuple(checks))
 

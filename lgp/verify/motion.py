@@ -28,6 +28,7 @@ class SweepResult:
     where: str
     samples: int
     clearance: float  # smallest robot–obstacle distance [m]
+    open_steps: int = 0  # steps between samples the bisection could not settle (then not ok)
 
 
 class Poser:
@@ -84,66 +85,120 @@ def _pairs(world: World, traj: Trajectory, switches: list[Switch | None], j: int
     return mode_pairs(world, traj.modes[j], excl, world.scene.options.margin)
 
 
-def sweep(world: World, traj: Trajectory, switches: list[Switch | None],
-          resolution: float = 0.005, contact_tol: float = 1e-4) -> SweepResult:
-    """Signed distances of every pair the modes forbid to touch, densely along the path.
+#: penetration [m] the certificate tolerates: below the 1 mm of its placement checks; a
+#: joint-space step into a contact dips a few tenths of a millimetre between check points
+CONTACT_TOL = 5e-4
 
-    A pair is recomputed only when the motion since its last distance (MotionBound) could
-    have brought it below the smallest distance found so far, so the minimum reported is the
-    exact minimum over all samples, at a fraction of the distance calls."""
+#: distance evaluations the bisection of steps may add to one sweep
+BISECTION_LIMIT = 100_000
+
+
+def sweep(world: World, traj: Trajectory, switches: list[Switch | None],
+          resolution: float = 0.005, contact_tol: float = CONTACT_TOL) -> SweepResult:
+    """Signed distances of every pair the modes forbid to touch, along the whole path.
+
+    Samples are `resolution` [rad or m] apart in every joint. Between two samples a pair's
+    distance cannot drop below (d₀ + d₁ − m)/2, m the bound on how much closer its bodies can
+    come over the step (MotionBound); where that could be below −contact_tol the step is
+    bisected until it cannot, so the check is continuous, not only at samples. A pair is
+    recomputed at a sample only when the motion since its last distance could have brought it
+    below the smallest distance found so far: the minimum reported is exact over the samples."""
     poser, bound = Poser(world), MotionBound(world)
-    state = _SweepState()
+    state = _SweepState(contact_tol)
     for j in range(len(traj.keyframes) - 1):
         _sweep_segment(world, traj, switches, j, poser, bound, state, resolution)
-    return SweepResult(bool(state.worst >= -contact_tol), float(state.worst), state.where, state.n,
-                       float(state.clearance))
+    ok = state.worst >= -contact_tol and not state.open_steps
+    return SweepResult(bool(ok), float(state.worst), state.where, state.n, float(state.clearance),
+                       state.open_steps)
 
 
 class _SweepState:
-    """Running minimum, where it is, robot–obstacle clearance, distances computed."""
+    """Running minimum, where it is, robot–obstacle clearance, distances computed, steps the
+    bisection could not settle within BISECTION_LIMIT."""
 
-    def __init__(self) -> None:
-        self.worst, self.where, self.clearance, self.n = np.inf, "", np.inf, 0
+    def __init__(self, tol: float) -> None:
+        self.worst, self.where, self.clearance, self.n, self.tol = np.inf, "", np.inf, 0, tol
+        self.bisected, self.open_steps = 0, 0
 
     def floor(self, p: Pair) -> float:
         """A pair whose lower bound stays above this cannot change what is reported."""
         return min(self.worst, self.clearance) if _is_clearance(p) else self.worst
+
+    def record(self, world: World, p: Pair, d: float, where: str) -> None:
+        self.n += 1
+        if _is_clearance(p):
+            self.clearance = min(self.clearance, d)
+        if d < self.worst:
+            self.worst, self.where = d, f"{_name(world, p.a)}–{_name(world, p.b)} at point {where}"
 
 
 def _is_clearance(p: Pair) -> bool:
     return p.a[0] == "link" and p.b[0] == "obstacle"
 
 
+@dataclass
+class _Segment:
+    """What the samples of one segment share: its mode's pairs, holders and relative poses."""
+
+    world: World
+    poser: Poser
+    pairs: list[Pair]
+    holder: dict[str, str]
+    rel: dict[str, np.ndarray]
+
+    def distance(self, p: Pair) -> float:
+        return _distance(self.world, self.poser, self.holder, self.rel, p)
+
+
 def _sweep_segment(world: World, traj: Trajectory, switches: list[Switch | None], j: int, poser: Poser,
                    bound: MotionBound, state: _SweepState, resolution: float) -> None:
-    """Samples of segment j (keyframe j to j+1, the last one included at the path's end)."""
-    mode, pairs = traj.modes[j], _pairs(world, traj, switches, j)
+    """Samples of segment j, keyframe j to keyframe j+1 both included."""
+    mode = traj.modes[j]
     first, last = traj.keyframes[j], traj.keyframes[j + 1]
-    rel = _relative_poses(poser, traj, first, mode)
-    holder = dict(mode.held)
-    reach = _reaches(world, bound, holder, rel)
-    slack = {p: -np.inf for p in pairs}
+    seg = _Segment(world, poser, _pairs(world, traj, switches, j), dict(mode.held),
+                   _relative_poses(poser, traj, first, mode))
+    reach = _reaches(world, bound, seg.holder, seg.rel)
+    lower = {p: -np.inf for p in seg.pairs}  # a lower bound on each pair's distance at the last sample
     prev = traj.q[first]
     for i in range(first, last):
         steps = max(1, int(np.ceil(np.abs(traj.q[i + 1] - traj.q[i]).max() / resolution)))
-        end = steps + (1 if i == len(traj.q) - 2 else 0)
-        for s in range(end):
+        for s in range(steps + 1 if i == last - 1 else steps):
             if i == 0 and s == 0:
                 continue  # the start is checked on its own
             q = traj.q[i] + (traj.q[i + 1] - traj.q[i]) * (s / steps)
             moved = {r: bound.step(r, q - prev, reach[r]) for r in world.robots}
-            prev = q
             poser.update(q)
-            for p in pairs:
-                slack[p] -= _motion(p, moved, holder)
-                if slack[p] > state.floor(p):
-                    continue
-                slack[p] = d = _distance(world, poser, holder, rel, p)
-                state.n += 1
-                if _is_clearance(p):
-                    state.clearance = min(state.clearance, d)
-                if d < state.worst:
-                    state.worst, state.where = d, f"{_name(world, p.a)}–{_name(world, p.b)} at point {i}+{s}/{steps}"
+            open_steps = []
+            for p in seg.pairs:
+                m, before = _motion(p, moved, seg.holder), lower[p]
+                lower[p] = before - m
+                if lower[p] > state.floor(p):
+                    continue  # cannot have come closer than what is reported, on the whole step
+                lower[p] = d = seg.distance(p)
+                state.record(world, p, d, f"{i}+{s}/{steps}")
+                if np.isfinite(before) and (before + d - m) / 2 < -state.tol:
+                    open_steps.append((p, before, d, m))
+            for p, d0, d1, m in open_steps:
+                _bisect(seg, state, p, (prev, q, d0, d1, m), f"{i}+{s}/{steps}")
+            prev = q
+
+
+def _bisect(seg: _Segment, state: _SweepState, p: Pair, step: tuple, where: str) -> None:
+    """Halve the step (q0, q1, d0, d1, m) until each part's lower bound is at least −tol."""
+    stack = [step]
+    while stack:
+        q0, q1, d0, d1, m = stack.pop()
+        if (d0 + d1 - m) / 2 >= -state.tol or m <= state.tol or not np.isfinite(m):
+            continue
+        if state.bisected >= BISECTION_LIMIT:
+            state.open_steps += 1
+            return
+        qm = (q0 + q1) / 2
+        seg.poser.update(qm)
+        dm = seg.distance(p)
+        state.bisected += 1
+        state.record(seg.world, p, dm, f"{where} (between samples)")
+        stack += [(q0, qm, d0, dm, m / 2), (qm, q1, dm, d1, m / 2)]
 
 
 def _reaches(world: World, bound: MotionBound, holder: dict[str, str], rel: dict[str, np.ndarray]) -> dict[str, float]:

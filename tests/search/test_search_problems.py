@@ -49,7 +49,7 @@ def test_handover_is_needed_and_found() -> None:
 def test_top_k_3_on_the_nonmonotonic_problem_lists_the_refuted_shortest_skeleton(tmp_path: Path) -> None:
     out = tmp_path / "r.json"
     proc = subprocess.run([sys.executable, "-m", "lgp.cli", "solve", str(MODELS / "panda_nonmonotonic"),
-                           "--top-k", "3", "--json", str(out)], capture_output=True, text=True, cwd=tmp_path)
+                           "--top-k", "3", "--json", str(out)], capture_output=True, text=True, cwd=tmp_path, check=False)
     assert proc.returncode == 0, proc.stderr
     data = json.loads(out.read_text())
     solved = [c for c in data["candidates"] if c["status"] == "solved"]

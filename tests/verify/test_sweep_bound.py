@@ -12,6 +12,7 @@ import pinocchio as pin
 import pytest
 
 import lgp
+from lgp.logic.skeletons import Skeleton
 from lgp.verify import motion
 from lgp.verify.motion_bound import MotionBound
 
@@ -68,7 +69,31 @@ def test_skipping_pairs_keeps_the_exact_minimum(monkeypatch, panda_world) -> Non
     sol = lgp.solve(problem).best
     switches, _ = problem.modes(sol.skeleton)
     fast = motion.sweep(problem.world, sol.trajectory, switches)
+    # an infinite motion bound: every pair at every sample, and no bisection (it cannot settle anything)
     monkeypatch.setattr(MotionBound, "step", lambda self, robot, dq, reach: np.inf)
     full = motion.sweep(problem.world, sol.trajectory, switches)
-    assert (fast.worst, fast.clearance, fast.where) == (full.worst, full.clearance, full.where)
+    assert fast.worst <= full.worst and fast.clearance <= full.clearance
+    if "between samples" not in fast.where:
+        assert (fast.worst, fast.where) == (full.worst, full.where)
     assert fast.samples < full.samples / 2
+
+
+def _lab_pass(problem, q: np.ndarray):  # type: ignore[no-untyped-def]
+    """The seed lab's robot, holding nothing, moving along q (points × 2) after its start."""
+    from lgp.refinement.trajectory import Trajectory
+
+    switches, modes = problem.modes(Skeleton((), (problem.task.init,)))
+    frames = {b.name: np.repeat(b.pose[None], len(q), axis=0) for b in problem.world.scene.objects}
+    return Trajectory(np.arange(len(q), dtype=float), q, frames, [0, len(q) - 1], modes * 2), switches
+
+
+def test_a_step_through_the_disc_between_samples_is_caught() -> None:
+    """Coarse samples on both sides of the disc (radius 0.2 at (0.5, 0.5)): only the continuous
+    check sees the robot pass through it."""
+    problem = lgp.load(MODELS / "seed_lab")
+    traj, switches = _lab_pass(problem, np.array([[0.1, 0.1], [0.25, 0.5], [0.75, 0.5], [0.9, 0.9]]))
+    result = motion.sweep(problem.world, traj, switches, resolution=1.0)
+    assert not result.ok and "disc" in result.where and "between samples" in result.where
+    assert result.worst < -0.1
+    clear, switches = _lab_pass(problem, np.array([[0.1, 0.1], [0.1, 0.9], [0.9, 0.9]]))
+    assert motion.sweep(problem.world, clear, switches, resolution=1.0).ok
