@@ -149,6 +149,12 @@ class _Segment:
     def distance(self, p: Pair) -> float:
         return _distance(self.world, self.poser, self.holder, self.rel, p)
 
+    def offset(self, obj: str) -> float:
+        """How far the held object reaches beyond its gripper frame [m]."""
+        from lgp.verify.motion_bound import shape_reach
+
+        return float(np.linalg.norm(self.rel[obj][:3, 3])) + shape_reach(self.world.shapes[("object", obj)])
+
 
 def _sweep_segment(world: World, traj: Trajectory, switches: list[Switch | None], j: int, poser: Poser,
                    bound: MotionBound, state: _SweepState, resolution: float) -> None:
@@ -157,8 +163,14 @@ def _sweep_segment(world: World, traj: Trajectory, switches: list[Switch | None]
     first, last = traj.keyframes[j], traj.keyframes[j + 1]
     seg = _Segment(world, poser, _pairs(world, traj, switches, j), dict(mode.held),
                    _relative_poses(poser, traj, first, mode))
-    reach = _reaches(world, bound, seg.holder, seg.rel)
-    lower = {p: -np.inf for p in seg.pairs}  # a lower bound on each pair's distance at the last sample
+    if not seg.pairs:
+        return
+    bodies = sorted({r for p in seg.pairs for r in (p.a, p.b)}, key=repr)
+    at = {r: k for k, r in enumerate(bodies)}
+    ia, ib = np.array([at[p.a] for p in seg.pairs]), np.array([at[p.b] for p in seg.pairs])
+    motion = bound.body_rows(bodies, seg.holder, {b: seg.offset(b) for b in seg.holder})
+    clear = np.array([_is_clearance(p) for p in seg.pairs])
+    lower = np.full(len(seg.pairs), -np.inf)  # a lower bound on each pair's distance at the last sample
     prev = traj.q[first]
     for i in range(first, last):
         steps = max(1, int(np.ceil(np.abs(traj.q[i + 1] - traj.q[i]).max() / resolution)))
@@ -166,20 +178,22 @@ def _sweep_segment(world: World, traj: Trajectory, switches: list[Switch | None]
             if i == 0 and s == 0:
                 continue  # the start is checked on its own
             q = traj.q[i] + (traj.q[i + 1] - traj.q[i]) * (s / steps)
-            moved = {r: bound.step(r, q - prev, reach[r]) for r in world.robots}
-            poser.update(q)
+            moved = motion(q - prev)
+            m = moved[ia] + moved[ib]
+            before, lower = lower, lower - m
+            floor = np.where(clear, min(state.worst, state.clearance), state.worst)
+            due = np.flatnonzero(~(lower > floor))  # the others cannot have come closer than what is reported
+            if due.size:
+                poser.update(q)
             open_steps = []
-            for p in seg.pairs:
-                m, before = _motion(p, moved, seg.holder), lower[p]
-                lower[p] = before - m
-                if lower[p] > state.floor(p):
-                    continue  # cannot have come closer than what is reported, on the whole step
-                lower[p] = d = seg.distance(p)
+            for k in due.tolist():
+                p = seg.pairs[k]
+                lower[k] = d = seg.distance(p)
                 state.record(world, p, d, f"{i}+{s}/{steps}")
-                if np.isfinite(before) and (before + d - m) / 2 < -state.tol:
-                    open_steps.append((p, before, d, m))
-            for p, d0, d1, m in open_steps:
-                _bisect(seg, state, p, (prev, q, d0, d1, m), f"{i}+{s}/{steps}")
+                if np.isfinite(before[k]) and (before[k] + d - m[k]) / 2 < -state.tol:
+                    open_steps.append((p, before[k], d, m[k]))
+            for p, d0, d1, mk in open_steps:
+                _bisect(seg, state, p, (prev, q, d0, d1, mk), f"{i}+{s}/{steps}")
             prev = q
 
 
@@ -199,27 +213,6 @@ def _bisect(seg: _Segment, state: _SweepState, p: Pair, step: tuple, where: str)
         state.bisected += 1
         state.record(seg.world, p, dm, f"{where} (between samples)")
         stack += [(q0, qm, d0, dm, m / 2), (qm, q1, dm, d1, m / 2)]
-
-
-def _reaches(world: World, bound: MotionBound, holder: dict[str, str], rel: dict[str, np.ndarray]) -> dict[str, float]:
-    """Per robot, the reach of its bodies and of what it holds in this mode."""
-    from lgp.verify.motion_bound import shape_reach
-
-    out = {}
-    for r in world.robots:
-        held = [float(np.linalg.norm(rel[b][:3, 3])) + shape_reach(world.shapes[("object", b)])
-                for b, h in holder.items() if h == r]
-        out[r] = bound.holding(r, max(held)) if held else bound.reach[r]
-    return out
-
-
-def _motion(p: Pair, moved: dict[str, float], holder: dict[str, str]) -> float:
-    """Bound on how much closer the two bodies of p can have come over the last sample step."""
-    total = 0.0
-    for ref in (p.a, p.b):
-        robot = ref[1] if ref[0] == "link" else holder.get(ref[1]) if ref[0] == "object" else None
-        total += moved[robot] if robot is not None else 0.0
-    return total
 
 
 def _relative_poses(poser: Poser, traj: Trajectory, i: int, mode: Mode) -> dict[str, np.ndarray]:

@@ -1,10 +1,12 @@
-"""How far any point of a robot's bodies can move for a joint step: the bound that lets the
-dense sweep skip a pair while it cannot have come closer than the distance already known.
+"""How far any point of a body can move for a joint step: the bound that lets the dense sweep
+skip a pair while it cannot have come closer than the distance already known, and bound its
+distance between samples.
 
-For a chain of revolute and prismatic joints, a point at most R from every revolute axis
-moves at most R·Σ|Δq_revolute| + Σ|Δq_prismatic| for a straight joint-space step Δq, with R
-bounded by the sum of the joint offsets plus the farthest geometry (or held object) beyond
-its joint. Other joint types get no bound (the sweep then checks every sample).
+A point of a body hanging on joint j moves, for a straight joint-space step Δq, at most
+R·Σ|Δq_i| over the revolute joints i that support j plus Σ|Δq_i| over the prismatic ones,
+with R the sum of the joint offsets from the root to j plus the farthest point of the body
+beyond j (its geometry, or the object the gripper holds). Other joint types get no bound
+(the sweep then checks every sample).
 """
 
 from __future__ import annotations
@@ -20,42 +22,81 @@ def shape_reach(shape) -> float:  # type: ignore[no-untyped-def]
     return float(np.linalg.norm(shape.aabb_center) + shape.aabb_radius)
 
 
+class _Chain:
+    """One robot: per joint, which q entries move it (revolute, prismatic) and its offset sum."""
+
+    def __init__(self, robot, start: int, nq: int) -> None:  # type: ignore[no-untyped-def]
+        model = robot.model
+        self.rev = np.zeros((model.njoints, nq))
+        self.pri = np.zeros((model.njoints, nq))
+        self.length = np.zeros(model.njoints)
+        self.bounded = np.ones(model.njoints, dtype=bool)
+        for j in range(1, model.njoints):
+            for k in list(model.supports[j])[1:]:
+                kind, iq = model.joints[k].shortname(), start + model.joints[k].idx_q
+                if kind.startswith("JointModelR") and model.joints[k].nq == 1:
+                    self.rev[j, iq] = 1.0
+                elif kind.startswith("JointModelP") and model.joints[k].nq == 1:
+                    self.pri[j, iq] = 1.0
+                else:
+                    self.bounded[j] = False
+                self.length[j] += float(np.linalg.norm(model.jointPlacements[k].translation))
+
+    def moved(self, joint: int, dq: np.ndarray, reach: float) -> float:
+        if not self.bounded[joint]:
+            return np.inf
+        rev = float(self.rev[joint] @ dq)
+        return (self.length[joint] + reach) * rev + float(self.pri[joint] @ dq) if rev else float(self.pri[joint] @ dq)
+
+
 class MotionBound:
-    """Per robot: q indices of revolute and prismatic joints and the reach R of its bodies."""
+    """Motion bounds of every robot body (its collision geometries, its gripper and what it holds)."""
 
     def __init__(self, world: World) -> None:
         self.world = world
-        self.revolute: dict[str, np.ndarray] = {}
-        self.prismatic: dict[str, np.ndarray] = {}
-        self.chain: dict[str, float] = {}
-        self.reach: dict[str, float] = {}
-        for name, robot in world.robots.items():
-            self._analyse(name, robot)
+        self.chains = {n: _Chain(r, world.q_slices[n].start, world.nq) for n, r in world.robots.items()}
+        self.links = {n: [(int(g.parentJoint), float(np.linalg.norm(g.placement.translation)) + shape_reach(g.geometry))
+                          for g in r.geometry.geometryObjects] for n, r in world.robots.items()}
+        self.grippers = {}
+        for n, r in world.robots.items():
+            frame = r.model.frames[r.gripper_frame]
+            self.grippers[n] = (int(frame.parentJoint), float(np.linalg.norm(frame.placement.translation)))
 
-    def _analyse(self, name: str, robot) -> None:  # type: ignore[no-untyped-def]
-        model, start = robot.model, self.world.q_slices[name].start
-        rev, pri, bounded = [], [], True
-        for j in range(1, model.njoints):
-            kind, iq = model.joints[j].shortname(), start + model.joints[j].idx_q
-            if kind.startswith("JointModelR") and model.joints[j].nq == 1:
-                rev.append(iq)
-            elif kind.startswith("JointModelP") and model.joints[j].nq == 1:
-                pri.append(iq)
-            else:
-                bounded = False
-        self.revolute[name], self.prismatic[name] = np.array(rev, int), np.array(pri, int)
-        self.chain[name] = sum(float(np.linalg.norm(model.jointPlacements[j].translation)) for j in range(1, model.njoints))
-        geoms = [float(np.linalg.norm(g.placement.translation)) + shape_reach(g.geometry)
-                 for g in robot.geometry.geometryObjects]
-        self.reach[name] = self.chain[name] + max(geoms, default=0.0) if bounded else np.inf
+    def body_rows(self, refs: list[tuple], holder: dict[str, str], offsets: dict[str, float]) -> BodyMotion:
+        """The bounds of many bodies at once (links, held objects; anything else does not move)."""
+        nq = self.world.nq
+        rev, pri, scale = np.zeros((len(refs), nq)), np.zeros((len(refs), nq)), np.zeros(len(refs))
+        for i, ref in enumerate(refs):
+            robot = ref[1] if ref[0] == "link" else holder.get(ref[1]) if ref[0] == "object" else None
+            if robot is None:
+                continue
+            joint, reach = self.links[robot][ref[2]] if ref[0] == "link" else self.grippers[robot]
+            reach += 0.0 if ref[0] == "link" else offsets[ref[1]]
+            chain = self.chains[robot]
+            rev[i], pri[i] = chain.rev[joint], chain.pri[joint]
+            scale[i] = chain.length[joint] + reach if chain.bounded[joint] else np.inf
+        return BodyMotion(rev, pri, scale)
 
-    def holding(self, robot: str, offset: float) -> float:
-        """Reach with a held body whose farthest point lies `offset` from the gripper frame."""
-        grip = self.world.robots[robot].model.frames[self.world.robots[robot].gripper_frame].placement
-        return max(self.reach[robot], self.chain[robot] + float(np.linalg.norm(grip.translation)) + offset)
+    def link(self, robot: str, index: int, dq: np.ndarray) -> float:
+        """Largest displacement [m] of a point of collision geometry `index` for the step dq."""
+        joint, reach = self.links[robot][index]
+        return self.chains[robot].moved(joint, np.abs(dq), reach)
 
-    def step(self, robot: str, dq: np.ndarray, reach: float) -> float:
-        """Largest displacement [m] of a point within `reach` of the axes for joint step dq."""
-        rev = float(np.abs(dq[self.revolute[robot]]).sum()) if self.revolute[robot].size else 0.0
-        pri = float(np.abs(dq[self.prismatic[robot]]).sum()) if self.prismatic[robot].size else 0.0
-        return reach * rev + pri if rev else pri
+    def held(self, robot: str, offset: float, dq: np.ndarray) -> float:
+        """The same for a body held by the robot's gripper, reaching `offset` beyond the gripper frame."""
+        joint, reach = self.grippers[robot]
+        return self.chains[robot].moved(joint, np.abs(dq), reach + offset)
+
+
+class BodyMotion:
+    """Vectorised bounds: displacement_i = scale_i · rev_i·|dq| + pri_i·|dq| for each body i."""
+
+    def __init__(self, rev: np.ndarray, pri: np.ndarray, scale: np.ndarray) -> None:
+        self.rev, self.pri, self.scale = rev, pri, scale
+
+    def __call__(self, dq: np.ndarray) -> np.ndarray:
+        a = np.abs(dq)
+        r = self.rev @ a
+        with np.errstate(invalid="ignore"):
+            out = np.where(r > 0, self.scale * r, 0.0) + self.pri @ a
+        return out

@@ -14,7 +14,7 @@ import pytest
 import lgp
 from lgp.logic.skeletons import Skeleton
 from lgp.verify import motion
-from lgp.verify.motion_bound import MotionBound
+from lgp.verify.motion_bound import BodyMotion, MotionBound
 
 MODELS = Path(__file__).resolve().parents[2] / "models"
 
@@ -24,25 +24,24 @@ def panda_world():  # type: ignore[no-untyped-def]
     return lgp.load(MODELS / "panda_pick_place").world
 
 
-def _corner_points(robot, data, gdata) -> np.ndarray:  # type: ignore[no-untyped-def]
-    """World positions of the local AABB corners of every geometry (points on or beyond the shapes)."""
-    pts = []
+def _corner_points(robot, data, gdata) -> list[np.ndarray]:  # type: ignore[no-untyped-def]
+    """Per geometry, the world positions of its local AABB corners (points on or beyond the shape)."""
+    out = []
     for g, placement in zip(robot.geometry.geometryObjects, gdata.oMg):
         g.geometry.computeLocalAABB()
         box = g.geometry.aabb_local
         lo, hi = np.array(box.min_), np.array(box.max_)
-        for c in itertools.product(*zip(lo, hi)):
-            pts.append(placement.act(np.array(c)))
-    return np.array(pts)
+        out.append(np.array([placement.act(np.array(c)) for c in itertools.product(*zip(lo, hi))]))
+    return out
 
 
-def test_no_geometry_point_moves_more_than_the_bound(panda_world) -> None:  # type: ignore[no-untyped-def]
+def test_no_geometry_point_moves_more_than_its_bound(panda_world) -> None:  # type: ignore[no-untyped-def]
     robot = panda_world.robots["panda"]
     bound = MotionBound(panda_world)
     data, gdata = robot.model.createData(), robot.geometry.createData()
     rng = np.random.default_rng(0)
     lo, hi = panda_world.limits()
-    worst_ratio = 0.0
+    ratios = []
     for _ in range(200):
         q = rng.uniform(lo, hi)
         dq = rng.normal(scale=0.004, size=q.shape)
@@ -51,17 +50,43 @@ def test_no_geometry_point_moves_more_than_the_bound(panda_world) -> None:  # ty
             pin.framesForwardKinematics(robot.model, data, x)
             pin.updateGeometryPlacements(robot.model, data, robot.geometry, gdata)
             pts.append(_corner_points(robot, data, gdata))
-        moved = np.linalg.norm(pts[1] - pts[0], axis=1).max()
-        limit = bound.step("panda", dq, bound.reach["panda"])
-        assert moved <= limit
-        worst_ratio = max(worst_ratio, moved / limit)
-    assert worst_ratio > 0.05  # the bound is not vacuous
+        for g, (a, b) in enumerate(zip(*pts)):
+            moved, limit = np.linalg.norm(b - a, axis=1).max(), bound.link("panda", g, dq)
+            assert moved <= limit + 1e-12, (robot.geometry.geometryObjects[g].name, moved, limit)
+            ratios.append(moved / limit if limit else 1.0)
+    assert bound.link("panda", 0, np.full(9, 0.01)) == 0.0  # the base link does not move
+    assert np.median(ratios) > 0.05  # the bounds are not vacuous
+
+
+def test_the_vectorised_bounds_are_the_per_body_ones(panda_world) -> None:  # type: ignore[no-untyped-def]
+    bound = MotionBound(panda_world)
+    refs = [("link", "panda", g) for g in range(len(bound.links["panda"]))] + [("object", "b1"), ("obstacle", "table")]
+    motion = bound.body_rows(refs, {"b1": "panda"}, {"b1": 0.04})
+    dq = np.random.default_rng(2).normal(scale=0.003, size=9)
+    expected = [bound.link("panda", g, dq) for g in range(len(refs) - 2)] + [bound.held("panda", 0.04, dq), 0.0]
+    assert np.allclose(motion(dq), expected, rtol=1e-12, atol=0)
+
+
+def test_a_held_point_moves_no_more_than_its_bound(panda_world) -> None:  # type: ignore[no-untyped-def]
+    robot = panda_world.robots["panda"]
+    bound = MotionBound(panda_world)
+    data = robot.model.createData()
+    rng = np.random.default_rng(1)
+    lo, hi = panda_world.limits()
+    tip = np.array([0.03, -0.02, 0.05])  # a corner of a held box, in the gripper frame
+    for _ in range(200):
+        q, dq = rng.uniform(lo, hi), rng.normal(scale=0.004, size=9)
+        ends = []
+        for x in (q, q + dq):
+            pin.framesForwardKinematics(robot.model, data, x)
+            ends.append(data.oMf[robot.gripper_frame].act(tip))
+        assert np.linalg.norm(ends[1] - ends[0]) <= bound.held("panda", float(np.linalg.norm(tip)), dq)
 
 
 def test_a_point_robot_moves_by_its_prismatic_steps() -> None:
     world = lgp.load(MODELS / "seed_lab").world
     bound = MotionBound(world)
-    assert bound.step("r", np.array([0.003, -0.004]), bound.reach["r"]) == pytest.approx(0.007)
+    assert bound.link("r", 0, np.array([0.003, -0.004])) == pytest.approx(0.007)
 
 
 def test_skipping_pairs_keeps_the_exact_minimum(monkeypatch, panda_world) -> None:  # type: ignore[no-untyped-def]
@@ -70,7 +95,7 @@ def test_skipping_pairs_keeps_the_exact_minimum(monkeypatch, panda_world) -> Non
     switches, _ = problem.modes(sol.skeleton)
     fast = motion.sweep(problem.world, sol.trajectory, switches)
     # an infinite motion bound: every pair at every sample, and no bisection (it cannot settle anything)
-    monkeypatch.setattr(MotionBound, "step", lambda self, robot, dq, reach: np.inf)
+    monkeypatch.setattr(BodyMotion, "__call__", lambda self, dq: np.full(self.scale.shape, np.inf))
     full = motion.sweep(problem.world, sol.trajectory, switches)
     assert fast.worst <= full.worst and fast.clearance <= full.clearance
     if "between samples" not in fast.where:
