@@ -25,7 +25,7 @@ class NlpOptions:
     # flat-distances (distance rows linear in q: no curvature at all) | limited-memory
     hessian: str = "exact"
     print_level: int = 0
-    wall_time: float | None = None  # [s] IPOPT stops after this (status Maximum_WallTime_Exceeded)
+    deadline: float | None = None  # time.perf_counter() at which IPOPT stops (Maximum_WallTime_Exceeded)
 
 
 @dataclass
@@ -64,9 +64,14 @@ def solve_program(program: Program, options: NlpOptions = NlpOptions()) -> NlpRe
     rows = expanded(program)
     if options.hessian in ("linear-distances", "flat-distances"):
         opts["hess_lag"] = hessian_of_lagrangian(program, rows, options.hessian == "linear-distances")
+    if options.deadline is not None:
+        deadline = _Deadline(options.deadline, program.x.shape[0], program.g.shape[0])
+        opts["iteration_callback"] = deadline
     solver = ca.nlpsol("refine", "ipopt", nlp_problem(program, rows), opts)
     out = solver(x0=program.x0, lbx=program.lbx, ubx=program.ubx, lbg=program.lbg, ubg=program.ubg)
     stats = solver.stats()
+    if stats["return_status"] == "User_Requested_Stop":
+        stats["return_status"] = "Maximum_WallTime_Exceeded"
     x = np.array(out["x"]).ravel()
     viol, worst = violation(program, np.array(out["g"]).ravel())
     ok = (bool(stats["success"]) or stats["return_status"] in FEASIBLE_STOPS) and viol <= 10 * options.constr_tol
@@ -90,6 +95,31 @@ def nlp_problem(program: Program, rows: ca.Function) -> dict[str, ca.MX]:
         pa, pb = program.poses
         g = ca.vertcat(g, program.keep[0](pa, pb).T - ca.DM(program.margins))
     return {"x": x, "f": f, "g": g}
+
+
+class _Deadline(ca.Callback):
+    """IPOPT's iteration callback: stop once time.perf_counter() passes the deadline (the
+    solver's own max_wall_time would start counting only after its construction)."""
+
+    def __init__(self, deadline: float, nx: int, ng: int) -> None:
+        ca.Callback.__init__(self)
+        self.deadline, self.sizes = deadline, (nx, 1, ng, nx, ng, 0)
+        self.construct("deadline", {})
+
+    def get_n_in(self) -> int:
+        return 6
+
+    def get_n_out(self) -> int:
+        return 1
+
+    def get_name_in(self, i: int) -> str:
+        return ("x", "f", "g", "lam_x", "lam_g", "lam_p")[i]
+
+    def get_sparsity_in(self, i: int) -> ca.Sparsity:
+        return ca.Sparsity.dense(self.sizes[i], 1)
+
+    def eval(self, arg: list) -> list:
+        return [1.0 if time.perf_counter() >= self.deadline else 0.0]
 
 
 def hessian_of_lagrangian(program: Program, rows: ca.Function, pose_curvature: bool = True) -> ca.Function:
@@ -135,4 +165,4 @@ def _ipopt_opts(options: NlpOptions) -> dict:
         "ipopt.constr_viol_tol": options.constr_tol,
         "ipopt.hessian_approximation": "limited-memory" if options.hessian == "limited-memory" else "exact",
         "ipopt.mu_strategy": "adaptive",
-    } | ({} if options.wall_time is None else {"ipopt.max_wall_time": max(options.wall_time, 1e-3)})
+    }

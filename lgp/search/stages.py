@@ -102,7 +102,8 @@ def path_solution(problem: Problem, bound: KeyframeBound, options: SolveOptions,
     world, opts = problem.world, problem.scene.options
     x0 = _perturbed(world, _interpolate(bound.q, opts.steps), skeleton_rng(skeleton, options.seed + 1))
     sol = _path(problem, sol, Layout(len(skeleton), opts.steps, opts.substeps), x0, options, deadline, t1)
-    if sol.status == "uncertified" and [c.name for c in sol.certificate.failures()] == ["collisions"]:
+    in_time = deadline is None or time.perf_counter() < deadline
+    if in_time and sol.status == "uncertified" and [c.name for c in sol.certificate.failures()] == ["collisions"]:
         dense = Layout(len(skeleton), opts.steps, (opts.substeps + 1) * REPAIR_SUBSTEPS - 1)
         repaired = _path(problem, replace(sol, stages=dict(sol.stages)), dense, sol.stages["path"].x, options,
                          deadline, t1, "path_dense")
@@ -146,8 +147,7 @@ def _solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list
     cands = candidates(world, layout, modes, switches)
     for _ in range(3):
         prog = build_program(world, layout, modes, switches, x0=x0, active=active, cands=cands)
-        wall = None if deadline is None else deadline - time.perf_counter()
-        res = solve_program(prog, replace(options.nlp, hessian=hessian, wall_time=wall))
+        res = solve_program(prog, replace(options.nlp, hessian=hessian, deadline=deadline))
         cands = prog.candidates
         if not res.success or cands is None or prog.active is None or prog.active.all():
             break
