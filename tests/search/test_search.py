@@ -145,3 +145,18 @@ def test_the_same_seed_gives_the_same_result_and_another_seed_another_path(block
 def test_a_length_limit_below_the_shortest_plan_is_infeasible_not_an_error(blocked) -> None:  # type: ignore[no-untyped-def]
     result = lgp.solve(blocked, lgp.SolveOptions(max_length=1))
     assert result.status == "infeasible" and "within 1 actions" in result.reason
+
+
+def test_a_cached_feasible_prefix_warm_starts_the_skeletons_below_it(blocked) -> None:  # type: ignore[no-untyped-def]
+    from lgp.logic.skeletons import Skeleton
+    from lgp.search.bounds import PrefixBounds
+
+    bounds = PrefixBounds(blocked, lgp.SolveOptions(), time.perf_counter() + 60)
+    sk = next(iter(skeletons(blocked.task, 4)))  # pick box ; place box shelf (refuted)
+    prefix = Skeleton(sk.actions[:1], sk.states[:2])
+    first = bounds.keyframes(prefix)
+    assert first.feasible and bounds.keyframes(prefix) is first  # solved once, then cached
+    start = bounds._warm_start(sk.actions)
+    assert start.shape == (3, blocked.world.nq)
+    assert np.array_equal(start[:2], first.q) and np.array_equal(start[2], first.q[-1])
+    assert bounds._warm_start(sk.actions[:1]) is None  # nothing shorter is cached
