@@ -160,3 +160,14 @@ def test_a_cached_feasible_prefix_warm_starts_the_skeletons_below_it(blocked) ->
     assert start.shape == (3, blocked.world.nq)
     assert np.array_equal(start[:2], first.q) and np.array_equal(start[2], first.q[-1])
     assert bounds._warm_start(sk.actions[:1]) is None  # nothing shorter is cached
+
+
+def test_a_hit_open_node_cap_is_reported(blocked, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    import subprocess
+    import sys
+
+    result = lgp.solve(blocked, lgp.SolveOptions(max_open=2))
+    assert result.search["dropped"] > 0 and result.search["open_peak"] <= 3
+    proc = subprocess.run([sys.executable, "-m", "lgp.cli", "solve", str(BLOCKED), "--max-open", "2"],
+                          capture_output=True, text=True, cwd=tmp_path, check=False)
+    assert "open-node cap hit" in proc.stdout, proc.stdout
