@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from pathlib import Path
@@ -60,6 +61,9 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("lgp: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # the reader of stdout went away (e.g. `lgp bench ... | head`)
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
     return 2
 
 
@@ -80,7 +84,10 @@ def _solve(args: argparse.Namespace) -> int:
     result = lgp.solve(problem, options, skeleton=skeleton)
     result.times["load_s"] = t_load
     result.times["total_s"] = time.perf_counter() - t0
-    print_result(problem, result)
+    try:
+        print_result(problem, result)
+    except BrokenPipeError:  # `lgp solve | head`: still write the outputs and keep the exit code true
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
     _write_outputs(args, problem, result)
     return 0 if result.status == "solved" else 1
 
