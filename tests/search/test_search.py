@@ -171,3 +171,18 @@ def test_a_hit_open_node_cap_is_reported(blocked, tmp_path: Path) -> None:  # ty
     proc = subprocess.run([sys.executable, "-m", "lgp.cli", "solve", str(BLOCKED), "--max-open", "2"],
                           capture_output=True, text=True, cwd=tmp_path, check=False)
     assert "open-node cap hit" in proc.stdout, proc.stdout
+
+
+def test_bench_prints_the_search_figures(tmp_path: Path) -> None:
+    import subprocess
+    import sys
+
+    proc = subprocess.run([sys.executable, "-m", "lgp.cli", "bench", str(BLOCKED), "--repeat", "1"],
+                          capture_output=True, text=True, cwd=tmp_path, check=False, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    head, row = proc.stdout.splitlines()[:2]
+    for column in ("first", "best", "keyframes", "path", "tried", "kf-progs", "pruned", "peak MB"):
+        assert column in head
+    cells = row.split()
+    assert cells[0] == "lab_blocked" and float(cells[1]) > 0 and float(cells[-1]) > 50  # ms, ..., MB
+    assert int(cells[-2]) >= 1  # the shortest skeleton is refuted and pruned
