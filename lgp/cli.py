@@ -27,6 +27,8 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--save-skeleton", help="write the skeleton found to this skeleton file")
     s.add_argument("--max-length", type=int, help="longest skeleton searched (default: shortest plan + 4)")
     s.add_argument("--max-open", type=int, default=100_000, help="cap on open search nodes (bounds memory)")
+    s.add_argument("--prefix-bounds", choices=("on-failure", "every-node"), default="on-failure",
+                   help="solve prefix keyframe programs when a skeleton fails (default) or at every node")
     b = sub.add_parser("batch", help="solve many problems, one JSON line each")
     b.add_argument("problems", nargs="+", help="problem folders")
     b.add_argument("--jobs", type=int, default=1, help="problems solved in parallel")
@@ -79,7 +81,7 @@ def _solve(args: argparse.Namespace) -> int:
     if args.budget < 0 or args.top_k < 1 or args.max_open < 1 or (args.max_length is not None and args.max_length < 0):
         raise lgp.InputError(None, "--budget must be ≥ 0, --top-k and --max-open ≥ 1, --max-length ≥ 0")
     options = lgp.SolveOptions(budget_s=args.budget, top_k=args.top_k, seed=args.seed,
-                               max_length=args.max_length, max_open=args.max_open)
+                               max_length=args.max_length, max_open=args.max_open, prefix_bounds=args.prefix_bounds)
     skeleton = lgp.read_skeleton(args.skeleton, problem) if args.skeleton else None
     result = lgp.solve(problem, options, skeleton=skeleton)
     result.times["load_s"] = t_load

@@ -74,6 +74,10 @@ def tree_search(problem: Problem, options: SolveOptions, t0: float) -> SearchOut
         if bounds.pruned_prefix(node.actions) is not None:
             out.stats.skipped += 1
         elif not node.is_leaf:
+            if options.prefix_bounds == "every-node" and node.actions:
+                bound = bounds.keyframes(frontier.skeleton(node))
+                if not bound.feasible:
+                    continue
             out.stats.expanded += 1
             frontier.expand(node)
         else:

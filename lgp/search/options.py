@@ -34,6 +34,9 @@ class SolveOptions:
     nlp: NlpOptions = field(default_factory=NlpOptions)
     keyframe_hessian: str = "linear-distances"
     search_keyframe_iter: int = 150  # IPOPT iterations before the search calls a keyframe program infeasible
+    # when the search solves prefix keyframe programs: "on-failure" (of a complete skeleton's, at
+    # the action it blames) or "every-node" (of every node before it is expanded, as in rai's MBTS)
+    prefix_bounds: str = "on-failure"
     # auto: flat-distances (cheapest per iteration) up to AUTO_FLAT_VARIABLES decision variables,
     # linear-distances above (fewer iterations pay on long paths); the exact one costs seconds to build
     path_hessian: str = "auto"

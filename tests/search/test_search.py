@@ -186,3 +186,19 @@ def test_bench_prints_the_search_figures(tmp_path: Path) -> None:
     cells = row.split()
     assert cells[0] == "lab_blocked" and float(cells[1]) > 0 and float(cells[-1]) > 50  # ms, ..., MB
     assert int(cells[-2]) >= 1  # the shortest skeleton is refuted and pruned
+
+
+def test_every_node_bounds_prune_before_expanding_and_refine_each_prefix_once(blocked) -> None:  # type: ignore[no-untyped-def]
+    from lgp.search.anytime import tree_search
+    from lgp.solver import check_start
+
+    check_start(blocked)
+    out = tree_search(blocked, lgp.SolveOptions(top_k=1, prefix_bounds="every-node"), time.perf_counter())
+    assert out.solved and out.solved[0].certificate.ok
+    prefixes = [p for p, _ in out.trace]
+    assert len(prefixes) == len(set(prefixes))
+    # every prefix of the solved skeleton was bounded before its node was expanded
+    actions = out.solved[0].skeleton.actions
+    assert all(actions[:k] in set(prefixes) for k in range(1, len(actions) + 1))
+    pruned = [p for p, ok in out.trace if not ok]
+    assert pruned and not any(q[: len(p)] == p and q != p for p in pruned for q in prefixes[prefixes.index(p) + 1:])
