@@ -1,0 +1,90 @@
+"""The Hessians handed to IPOPT (lgp.refinement.nlp.hessian_of_lagrangian) against central
+finite differences of gradients, on the Panda pick-and-place keyframe program:
+
+* flat: exactly ∇²(σ f + λ_c · named rows), the distance rows contributing nothing;
+* linear-distances: that plus ∇²_x (W · P(x)) with W = (∂d/∂P)ᵀ λ_d frozen at x, i.e. every
+  signed distance linear in the poses of its two bodies, the poses' curvature in q kept.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+import pytest
+
+import lgp
+from lgp.logic.skeletons import skeletons
+from lgp.refinement.layout import Layout
+from lgp.refinement.nlp import expanded, hessian_of_lagrangian
+from lgp.refinement.program import build_program
+
+MODELS = Path(__file__).resolve().parents[2] / "models"
+
+
+@pytest.fixture(scope="module")
+def program():  # type: ignore[no-untyped-def]
+    p = lgp.load(MODELS / "panda_pick_place")
+    sk = next(iter(skeletons(p.task)))
+    switches, modes = p.modes(sk)
+    return build_program(p.world, Layout(len(sk), 2, 1), modes, switches), p.world
+
+
+def _full(h: np.ndarray) -> np.ndarray:
+    """The symmetric matrix of an upper triangle."""
+    return h + h.T - np.diag(np.diag(h))
+
+
+def _fd_jacobian(grad: ca.Function, x: np.ndarray, step: float = 1e-6) -> np.ndarray:
+    cols = []
+    for i in range(x.size):
+        e = np.zeros(x.size)
+        e[i] = step
+        cols.append((np.array(grad(x + e)).ravel() - np.array(grad(x - e)).ravel()) / (2 * step))
+    return np.array(cols).T
+
+
+def _point(prog, world, seed: int):  # type: ignore[no-untyped-def]
+    rng = np.random.default_rng(seed)
+    x = np.clip(np.tile(world.q_start(), prog.layout.points) + rng.normal(scale=0.3, size=prog.x.shape[0]),
+                prog.lbx, prog.ubx)
+    lam = rng.normal(size=prog.g.shape[0])
+    return x, 0.7, lam
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_flat_hessian_is_the_exact_hessian_of_the_named_rows(program, seed: int) -> None:  # type: ignore[no-untyped-def]
+    prog, world = program
+    rows = expanded(prog)
+    hess = hessian_of_lagrangian(prog, rows, pose_curvature=False)
+    x, sigma, lam = _point(prog, world, seed)
+    n = rows.size1_out(1)
+    f, c = rows(prog.x)
+    grad = ca.Function("grad", [prog.x], [ca.gradient(sigma * f + ca.dot(ca.DM(lam[:n]), c), prog.x)])
+    h = _full(np.array(hess(x, [], sigma, lam)))
+    fd = _fd_jacobian(grad, x)
+    assert np.abs(h - fd).max() < 1e-5 * max(1.0, np.abs(fd).max())
+    assert np.abs(h).max() > 0.1  # not vacuous
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_linear_distances_add_the_pose_curvature_with_frozen_weights(program, seed: int) -> None:  # type: ignore[no-untyped-def]
+    prog, world = program
+    rows = expanded(prog)
+    x, sigma, lam = _point(prog, world, seed)
+    n = rows.size1_out(1)
+    flat = _full(np.array(hessian_of_lagrangian(prog, rows, pose_curvature=False)(x, [], sigma, lam)))
+    full = _full(np.array(hessian_of_lagrangian(prog, rows, pose_curvature=True)(x, [], sigma, lam)))
+    pa, pb = prog.poses
+    poses = ca.Function("poses", [prog.x], [pa, pb])
+    dist = prog.keep[0]
+    sa, sb = ca.MX.sym("sa", *pa.shape), ca.MX.sym("sb", *pb.shape)
+    weights = ca.Function("w", [sa, sb], [ca.jacobian(ca.dot(ca.DM(lam[n:]), dist(sa, sb).T), ca.vertcat(ca.vec(sa), ca.vec(sb)))])
+    wa, wb = (np.array(v) for v in poses(x))
+    w = np.array(weights(wa, wb)).ravel()  # frozen at x
+    wa_, wb_ = w[: pa.numel()].reshape(pa.shape, order="F"), w[pa.numel():].reshape(pb.shape, order="F")
+    grad = ca.Function("grad", [prog.x], [ca.gradient(ca.dot(ca.DM(wa_), pa) + ca.dot(ca.DM(wb_), pb), prog.x)])
+    fd = _fd_jacobian(grad, x)
+    assert np.abs((full - flat) - fd).max() < 1e-5 * max(1.0, np.abs(fd).max())
+    assert np.abs(fd).max() > 1e-3  # the distance rows do curve through the poses
