@@ -35,7 +35,7 @@ def check_start(problem: Problem) -> None:
     traj = Trajectory(np.zeros(1), world.q_start()[None], frames, [0], modes)
     problems = start_problems(world, problem.refinement, traj, problem.task.init, switches)
     if problems:
-        raise InputError(problem.scene.path, "; ".join(problems))
+        raise InputError(problem.scene.path, "; ".join(problems), problem.line_of(problems[0]))
 
 
 def refine(problem: Problem, skeleton: Skeleton, options: SolveOptions | None = None) -> Solution:

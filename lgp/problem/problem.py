@@ -30,6 +30,16 @@ class Problem:
     params: dict[str, tuple[str, ...]]
     files: dict[str, str] = field(default_factory=dict)
     robot_lines: dict[str, int | None] = field(default_factory=dict)
+    body_lines: dict[str, int | None] = field(default_factory=dict)  # robots' start, objects, obstacles
+
+    def line_of(self, text: str) -> int | None:
+        """The scene line of the first body `text` names (objects first, then robots, obstacles)."""
+        import re
+
+        for name, line in self.body_lines.items():
+            if re.search(rf"(?<![\w/]){re.escape(name)}(?![\w])", text):
+                return line
+        return None
 
     @cached_property
     def world(self) -> World:
@@ -87,4 +97,8 @@ def load(path: str | Path) -> Problem:
     check_names(task, scene, refinement, doc)
     name = files["problem"].parent.name if files["problem"].name == "problem.pddl" else files["problem"].stem
     lines = {r.name: doc.line("robots", r.name) for r in scene.robots}
-    return Problem(name, str(path), task, scene, refinement, params, {k: str(v) for k, v in files.items()}, lines)
+    bodies = {b.name: doc.line("objects", b.name) for b in scene.objects}
+    bodies |= {r.name: doc.line("robots", r.name, "start") or lines[r.name] for r in scene.robots}
+    bodies |= {b.name: doc.line("obstacles", b.name) for b in scene.obstacles}
+    return Problem(name, str(path), task, scene, refinement, params, {k: str(v) for k, v in files.items()}, lines,
+                   bodies)

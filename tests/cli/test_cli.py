@@ -154,7 +154,7 @@ def test_start_in_collision(make_lab: Callable[..., Path], tmp_path: Path) -> No
     """Seed Problem 2: a start inside the disc is refused before any refinement."""
     lab = make_lab()
     replace_once(lab / "scene.yaml", "start: [0.1, 0.1]", "start: [0.5, 0.45]")
-    assert_input_error(lgp_solve(lab, cwd=tmp_path), str(lab / "scene.yaml"), "collision", "disc")
+    assert_input_error(lgp_solve(lab, cwd=tmp_path), f"{lab / 'scene.yaml'}:7:", "collision", "disc")  # its start
 
 
 def test_scene_yaml_syntax_error_names_line(make_lab: Callable[..., Path], tmp_path: Path) -> None:

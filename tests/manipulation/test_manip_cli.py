@@ -164,7 +164,7 @@ def test_box_sunk_into_the_table_is_refused_at_the_start(copy_problem: Callable[
     scene = folder / "scene.yaml"
     replace_once(scene, "pose: [0.5, -0.2, 0.025]", "pose: [0.5, -0.2, 0.0]")
     proc = solve(folder, cwd=tmp_path)
-    err = assert_input_error(proc, str(scene), "b1", "table")
+    err = assert_input_error(proc, f"{scene}:10:", "b1", "table")  # the line of b1
     assert "on(b1,table)" in err or "penetrate" in err
     assert "keyframes" not in proc.stdout  # refused before any refinement
 
