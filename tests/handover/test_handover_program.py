@@ -9,6 +9,7 @@ import casadi as ca
 import numpy as np
 import pinocchio as pin
 import pytest
+from finite_differences import central_jacobian
 
 from lgp.refinement.layout import Layout
 from lgp.refinement.program import build_program
@@ -85,15 +86,6 @@ def test_fingers_in_the_bounds(programs) -> None:  # type: ignore[no-untyped-def
             assert np.allclose(lo[i, list(fingers)], want) and np.allclose(hi[i, list(fingers)], want), i
 
 
-def _central(fn: ca.Function, x: np.ndarray, h: float = 1e-6) -> np.ndarray:
-    cols = []
-    for i in range(x.size):
-        e = np.zeros(x.size)
-        e[i] = h
-        cols.append((np.array(fn(x + e)).ravel() - np.array(fn(x - e)).ravel()) / (2 * h))
-    return np.stack(cols, axis=1)
-
-
 @pytest.mark.parametrize("kind", list(LAYOUTS))
 def test_keyframe_rows_and_frames_match_finite_differences(handover, programs, kind: str) -> None:  # type: ignore
     """The rows without distances (grasps of both robots, placement) and the object's frames,
@@ -104,7 +96,7 @@ def test_keyframe_rows_and_frames_match_finite_differences(handover, programs, k
     for expr in (prog.curved, frames):
         fn = ca.Function("v", [prog.x], [expr])
         jac = np.array(ca.Function("j", [prog.x], [ca.jacobian(expr, prog.x)])(x))
-        fd = _central(fn, x)
+        fd = central_jacobian(fn, x)
         assert np.abs(jac - fd).max() < 1e-6 * max(1.0, np.abs(jac).max()), np.abs(jac - fd).max()
     ho = prog.block("k2.handover(a,b,b1).grasp_at")
     jac = np.array(ca.Function("j", [prog.x], [ca.jacobian(prog.curved, prog.x)])(x))

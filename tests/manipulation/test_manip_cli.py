@@ -111,31 +111,23 @@ def test_unknown_robot_model_lists_the_known_ones(copy_problem: Callable[..., Pa
     assert "known: panda, ur5" in err
 
 
-def _bad_gripper(copy_problem: Callable[..., Path]) -> Path:
-    folder = copy_problem("panda_pick_place")
-    replace_once(folder / "scene.yaml", "    base: [0.0, 0.0, 0.0]\n",
-                 "    base: [0.0, 0.0, 0.0]\n    gripper: panda_hand_tcpp\n")
-    return folder
+def _edited(name: str, old: str, new: str) -> Callable[[Callable[..., Path]], Path]:
+    """A maker of a copy of problem `name` whose scene.yaml has `old` replaced by `new`."""
+
+    def make(copy_problem: Callable[..., Path]) -> Path:
+        folder = copy_problem(name)
+        replace_once(folder / "scene.yaml", old, new)
+        return folder
+
+    return make
 
 
-def _bad_tool_parent(copy_problem: Callable[..., Path]) -> Path:
-    folder = copy_problem("ur5_pick_place")
-    replace_once(folder / "scene.yaml", "parent: tool0,", "parent: tool00,")
-    return folder
-
-
-def _bad_finger(copy_problem: Callable[..., Path]) -> Path:
-    folder = copy_problem("panda_pick_place")
-    replace_once(folder / "scene.yaml", "    base: [0.0, 0.0, 0.0]\n",
-                 "    base: [0.0, 0.0, 0.0]\n    fingers: [panda_finger_joint9]\n")
-    return folder
-
-
-def _bad_start(copy_problem: Callable[..., Path]) -> Path:
-    folder = copy_problem("ur5_pick_place")
-    replace_once(folder / "scene.yaml", "start: [0.0, -1.5708, 1.5708, -1.5708, -1.5708, 0.0]",
-                 "start: [0.0, -1.5708, 1.5708]")
-    return folder
+_PANDA_BASE = "    base: [0.0, 0.0, 0.0]\n"
+_bad_gripper = _edited("panda_pick_place", _PANDA_BASE, _PANDA_BASE + "    gripper: panda_hand_tcpp\n")
+_bad_tool_parent = _edited("ur5_pick_place", "parent: tool0,", "parent: tool00,")
+_bad_finger = _edited("panda_pick_place", _PANDA_BASE, _PANDA_BASE + "    fingers: [panda_finger_joint9]\n")
+_bad_start = _edited("ur5_pick_place", "start: [0.0, -1.5708, 1.5708, -1.5708, -1.5708, 0.0]",
+                     "start: [0.0, -1.5708, 1.5708]")
 
 
 def test_unknown_gripper_frame_lists_the_frames(copy_problem: Callable[..., Path], tmp_path: Path) -> None:

@@ -13,6 +13,7 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 import pytest
+from finite_differences import central_jacobian
 
 import lgp
 from lgp.logic.skeletons import skeletons
@@ -36,15 +37,6 @@ def _full(h: np.ndarray) -> np.ndarray:
     return h + h.T - np.diag(np.diag(h))
 
 
-def _fd_jacobian(grad: ca.Function, x: np.ndarray, step: float = 1e-6) -> np.ndarray:
-    cols = []
-    for i in range(x.size):
-        e = np.zeros(x.size)
-        e[i] = step
-        cols.append((np.array(grad(x + e)).ravel() - np.array(grad(x - e)).ravel()) / (2 * step))
-    return np.array(cols).T
-
-
 def _point(prog, world, seed: int):  # type: ignore[no-untyped-def]
     rng = np.random.default_rng(seed)
     x = np.clip(np.tile(world.q_start(), prog.layout.points) + rng.normal(scale=0.3, size=prog.x.shape[0]),
@@ -63,7 +55,7 @@ def test_flat_hessian_is_the_exact_hessian_of_the_named_rows(program, seed: int)
     f, c = rows(prog.x)
     grad = ca.Function("grad", [prog.x], [ca.gradient(sigma * f + ca.dot(ca.DM(lam[:n]), c), prog.x)])
     h = _full(np.array(hess(x, [], sigma, lam)))
-    fd = _fd_jacobian(grad, x)
+    fd = central_jacobian(grad, x)
     assert np.abs(h - fd).max() < 1e-5 * max(1.0, np.abs(fd).max())
     assert np.abs(h).max() > 0.1  # not vacuous
 
@@ -85,6 +77,6 @@ def test_linear_distances_add_the_pose_curvature_with_frozen_weights(program, se
     w = np.array(weights(wa, wb)).ravel()  # frozen at x
     wa_, wb_ = w[: pa.numel()].reshape(pa.shape, order="F"), w[pa.numel():].reshape(pb.shape, order="F")
     grad = ca.Function("grad", [prog.x], [ca.gradient(ca.dot(ca.DM(wa_), pa) + ca.dot(ca.DM(wb_), pb), prog.x)])
-    fd = _fd_jacobian(grad, x)
+    fd = central_jacobian(grad, x)
     assert np.abs((full - flat) - fd).max() < 1e-5 * max(1.0, np.abs(fd).max())
     assert np.abs(fd).max() > 1e-3  # the distance rows do curve through the poses
