@@ -33,20 +33,15 @@ class _Chain:
         self.bounded = np.ones(model.njoints, dtype=bool)
         for j in range(1, model.njoints):
             for k in list(model.supports[j])[1:]:
-                kind, iq = model.joints[k].shortname(), start + model.joints[k].idx_q
-                if kind.startswith("JointModelR") and model.joints[k].nq == 1:
+                kind, iq, nq_k = model.joints[k].shortname(), start + model.joints[k].idx_q, model.joints[k].nq
+                if kind.startswith("JointModelR") and nq_k == 1:
                     self.rev[j, iq] = 1.0
-                elif kind.startswith("JointModelP") and model.joints[k].nq == 1:
+                elif kind.startswith("JointModelP") and nq_k == 1:
                     self.pri[j, iq] = 1.0
-                else:
+                else:  # no bound: any motion of this joint makes the body's bound infinite
+                    self.rev[j, iq:iq + nq_k] = 1.0
                     self.bounded[j] = False
                 self.length[j] += float(np.linalg.norm(model.jointPlacements[k].translation))
-
-    def moved(self, joint: int, dq: np.ndarray, reach: float) -> float:
-        if not self.bounded[joint]:
-            return np.inf
-        rev = float(self.rev[joint] @ dq)
-        return (self.length[joint] + reach) * rev + float(self.pri[joint] @ dq) if rev else float(self.pri[joint] @ dq)
 
 
 class MotionBound:
@@ -79,13 +74,11 @@ class MotionBound:
 
     def link(self, robot: str, index: int, dq: np.ndarray) -> float:
         """Largest displacement [m] of a point of collision geometry `index` for the step dq."""
-        joint, reach = self.links[robot][index]
-        return self.chains[robot].moved(joint, np.abs(dq), reach)
+        return float(self.body_rows([("link", robot, index)], {}, {})(dq)[0])
 
     def held(self, robot: str, offset: float, dq: np.ndarray) -> float:
         """The same for a body held by the robot's gripper, reaching `offset` beyond the gripper frame."""
-        joint, reach = self.grippers[robot]
-        return self.chains[robot].moved(joint, np.abs(dq), reach + offset)
+        return float(self.body_rows([("object", "held")], {"held": robot}, {"held": offset})(dq)[0])
 
 
 class BodyMotion:
