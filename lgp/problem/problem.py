@@ -98,7 +98,7 @@ def load(path: str | Path) -> Problem:
     name = files["problem"].parent.name if files["problem"].name == "problem.pddl" else files["problem"].stem
     lines = {r.name: doc.line("robots", r.name) for r in scene.robots}
     bodies = {b.name: doc.line("objects", b.name) for b in scene.objects}
-    bodies |= {r.name: doc.line("robots", r.name, "start") or lines[r.name] for r in scene.robots}
+    bodies |= {r.name: doc.line("robots", r.name, "start") for r in scene.robots}  # else the robot's line
     bodies |= {b.name: doc.line("obstacles", b.name) for b in scene.obstacles}
     return Problem(name, str(path), task, scene, refinement, params, {k: str(v) for k, v in files.items()}, lines,
                    bodies)

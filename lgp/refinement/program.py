@@ -83,8 +83,9 @@ ACTIVE_WINDOW = 0.1
 
 
 class _Builder:
-    """Collects constraint rows as MX expressions of x: kinematics is one mapped function over
-    the check points `used` (default all), bodies' poses are gathered from its output by index."""
+    """Collects constraint rows as MX expressions of x: kinematics is one call per check point
+    in `used` (default all; separate calls, not a map, so that each row's Jacobian only sweeps
+    the calls it depends on), bodies' poses are gathered from their outputs by index."""
 
     def __init__(self, world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None],
                  used: list[int] | None = None):

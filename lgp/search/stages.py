@@ -25,6 +25,13 @@ from lgp.verify.certificate import Certificate, certify
 
 #: IPOPT statuses that mean the time ran out, not that the program is infeasible
 OUT_OF_TIME = ("Maximum_WallTime_Exceeded", "Maximum_CpuTime_Exceeded")
+#: check points per step of the repair solve, relative to the scene's
+REPAIR_SUBSTEPS = 3
+
+
+def failure_status(result: NlpResult) -> str:
+    """What a failed stage makes of its skeleton: budget if the time ran out, else infeasible."""
+    return "budget" if result.status in OUT_OF_TIME else "infeasible"
 
 
 @dataclass
@@ -111,10 +118,6 @@ def path_solution(problem: Problem, bound: KeyframeBound, options: SolveOptions,
     return sol
 
 
-#: check points per step of the repair solve, relative to the scene's
-REPAIR_SUBSTEPS = 3
-
-
 def _path(problem: Problem, sol: Solution, layout: Layout, x0: np.ndarray, options: SolveOptions,
           deadline: float | None, t1: float, stage: str = "path") -> Solution:
     switches, modes = problem.modes(sol.skeleton)
@@ -123,7 +126,7 @@ def _path(problem: Problem, sol: Solution, layout: Layout, x0: np.ndarray, optio
     sol.stages[stage] = path
     sol.times["path_s"] = time.perf_counter() - t1
     if not path.success:
-        sol.status = "budget" if path.status in OUT_OF_TIME else "infeasible"
+        sol.status = failure_status(path)
         sol.reason = f"{stage} infeasible ({path.status}); worst: {path.worst} by {path.violation:.3g}"
         sol.failed_action = int(np.argmax(action_violations(prog, path.x))) if len(sol.skeleton) else None
         return sol
@@ -132,9 +135,9 @@ def _path(problem: Problem, sol: Solution, layout: Layout, x0: np.ndarray, optio
 
 def failed_keyframes(bound: KeyframeBound, reason: str | None = None) -> Solution:
     """The Solution of a skeleton whose keyframe program failed."""
-    status = "budget" if bound.out_of_time else "infeasible"
-    return Solution(bound.skeleton, status, reason=reason or bound.reason(), stages={"keyframes": bound.result},
-                    times={"keyframes_s": bound.time_s}, failed_action=bound.blame)
+    return Solution(bound.skeleton, failure_status(bound.result), reason=reason or bound.reason(),
+                    stages={"keyframes": bound.result}, times={"keyframes_s": bound.time_s},
+                    failed_action=bound.blame)
 
 
 def _solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None],

@@ -120,10 +120,6 @@ class _SweepState:
         self.worst, self.where, self.clearance, self.n, self.tol = np.inf, "", np.inf, 0, tol
         self.bisected, self.open_steps = 0, 0
 
-    def floor(self, p: Pair) -> float:
-        """A pair whose lower bound stays above this cannot change what is reported."""
-        return min(self.worst, self.clearance) if _is_clearance(p) else self.worst
-
     def record(self, world: World, p: Pair, d: float, where: str) -> None:
         self.n += 1
         if _is_clearance(p):
@@ -181,8 +177,10 @@ def _sweep_segment(world: World, traj: Trajectory, switches: list[Switch | None]
             moved = motion(q - prev)
             m = moved[ia] + moved[ib]
             before, lower = lower, lower - m
+            # a pair whose lower bound stays above what is reported (the minimum; for robot–obstacle
+            # pairs also the clearance) cannot change it: only the others are computed
             floor = np.where(clear, min(state.worst, state.clearance), state.worst)
-            due = np.flatnonzero(~(lower > floor))  # the others cannot have come closer than what is reported
+            due = np.flatnonzero(~(lower > floor))
             if due.size:
                 poser.update(q)
             open_steps = []
