@@ -43,6 +43,17 @@ _FAILED = 1e100  # |d| beyond this is coal's failure value (-DBL_MAX), not a dis
 
 
 @dataclass(frozen=True)
+class Witnesses:
+    """Per pair m: signed distance ``d[m]`` [m], world witness points ``w_a[m]``, ``w_b[m]``
+    (3,) and unit normal ``n[m]`` (3,) from a to b (zero where the distance is capped)."""
+
+    d: np.ndarray
+    w_a: np.ndarray
+    w_b: np.ndarray
+    n: np.ndarray
+
+
+@dataclass(frozen=True)
 class DistanceSample:
     """Signed distance ``d`` [m], world witness points ``p_a``, ``p_b`` (3,) [m], unit normal
     ``n`` (3,) from a to b, with ``p_b - p_a = d n``."""
@@ -135,8 +146,9 @@ def _vec_outer(n: np.ndarray, l: np.ndarray) -> np.ndarray:
     return np.einsum("mi,mj->mji", n, l).reshape(-1, 9)
 
 
-class _Narrowphase:
-    """Batched signed distances and gradients of M pairs; caches the last evaluation."""
+class Narrowphase:
+    """Batched signed distances of M pairs at pose arrays Pa, Pb (12, M): the witnesses
+    (d, w_a, w_b, n) and the gradients in the poses; caches the last evaluation."""
 
     def __init__(
         self,
@@ -151,7 +163,7 @@ class _Narrowphase:
         self.bounds = (self._bounding_spheres(self.geoms[0]), self._bounding_spheres(self.geoms[1]))
         self.result = coal.DistanceResult()
         self.transforms = (coal.Transform3s(), coal.Transform3s())
-        self._last: tuple[np.ndarray, np.ndarray, tuple[np.ndarray, ...]] | None = None
+        self._last: tuple[np.ndarray, np.ndarray, Witnesses] | None = None
         self.calls = 0
 
     @staticmethod
@@ -162,14 +174,21 @@ class _Narrowphase:
         centres = np.array([np.array(g.aabb_center, dtype=float) for g in geoms]).reshape(-1, 3)
         return centres, np.array([float(g.aabb_radius) for g in geoms])
 
-    def evaluate(self, pa: np.ndarray, pb: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """``(d (M,), ∂d/∂Pa (M, 12), ∂d/∂Pb (M, 12))`` for pose arrays Pa, Pb (12, M)."""
+    def witnesses(self, pa: np.ndarray, pb: np.ndarray) -> Witnesses:
+        """Distances and world witness points of every pair at poses Pa, Pb (12, M)."""
         last = self._last
         if last is not None and np.array_equal(last[0], pa) and np.array_equal(last[1], pb):
             return last[2]
         out = self._compute(pa, pb)
         self._last = (pa.copy(), pb.copy(), out)
         return out
+
+    def evaluate(self, pa: np.ndarray, pb: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(d (M,), ∂d/∂Pa (M, 12), ∂d/∂Pb (M, 12))`` for pose arrays Pa, Pb (12, M)."""
+        w = self.witnesses(pa, pb)
+        la = np.einsum("mji,mj->mi", _rotations(pa), w.w_a - pa[9:].T)
+        lb = np.einsum("mji,mj->mi", _rotations(pb), w.w_b - pb[9:].T)
+        return w.d, np.hstack([-_vec_outer(w.n, la), -w.n]), np.hstack([_vec_outer(w.n, lb), w.n])
 
     def _lower_bounds(self, ra: np.ndarray, pa: np.ndarray, rb: np.ndarray, pb: np.ndarray) -> np.ndarray:
         """Bounding-sphere lower bounds ``|c_a - c_b| - r_a - r_b`` [m] on the distances."""
@@ -178,13 +197,13 @@ class _Narrowphase:
         wb = np.einsum("mij,mj->mi", rb, cb_) + pb[9:].T
         return np.linalg.norm(wb - wa, axis=1) - ra_ - rb_
 
-    def _compute(self, pa: np.ndarray, pb: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """One narrow-phase pass over all pairs (see the module docstring for the gradient)."""
+    def _compute(self, pa: np.ndarray, pb: np.ndarray) -> Witnesses:
+        """One narrow-phase pass over all pairs; pairs at or beyond the cap get d = cap, n = 0."""
         self.calls += 1
         m = len(self.solvers)
         ra, rb = _rotations(pa), _rotations(pb)
         ta, tb = pa[9:].T.copy(), pb[9:].T.copy()
-        d, wa, wb, n = np.zeros(m), np.zeros((m, 3)), np.zeros((m, 3)), np.zeros((m, 3))
+        d, wa, wb, n = np.zeros(m), ta.copy(), tb.copy(), np.zeros((m, 3))
         active = np.arange(m)
         if self.cap is not None:
             active = np.flatnonzero(self._lower_bounds(ra, pa, rb, pb) < self.cap)
@@ -195,11 +214,7 @@ class _Narrowphase:
         if self.cap is not None:
             above = d >= self.cap
             d[above], n[above] = self.cap, 0.0
-        la = np.einsum("mji,mj->mi", ra, wa - ta)
-        lb = np.einsum("mji,mj->mi", rb, wb - tb)
-        grad_a = np.hstack([-_vec_outer(n, la), -n])
-        grad_b = np.hstack([_vec_outer(n, lb), n])
-        return d, grad_a, grad_b
+        return Witnesses(d, wa, wb, n)
 
     def _narrow(
         self, ra: np.ndarray, ta: np.ndarray, rb: np.ndarray, tb: np.ndarray, pairs: list[int]
@@ -270,7 +285,7 @@ class PairDistances(ca.Callback):
         if cap is not None and not np.isfinite(cap):
             raise LgpError(f"PairDistances: cap must be finite or None, got {cap}")
         self.size = len(geoms_a)
-        self.narrowphase = _Narrowphase(geoms_a, geoms_b, cap)
+        self.narrowphase = Narrowphase(geoms_a, geoms_b, cap)
         self._jacobians: list[_PairDistancesJacobian] = []  # casadi does not own Python callbacks
         self.construct(name, dict(opts or {}))
 

@@ -87,6 +87,13 @@ class Robot:
 
         return Kinematics(self.model)
 
+    @cached_property
+    def joint_frames(self):  # type: ignore[no-untyped-def]
+        """Numeric joint placements and Jacobian columns, one evaluator per robot."""
+        from lgp.geometry.joint_frames import JointFrames
+
+        return JointFrames(self.kinematics)
+
     @property
     def max_open(self) -> float:
         """Widest finger opening [m] (infinite for a gripper without fingers, e.g. suction)."""

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
+from lgp.refinement.distance_functions import CurvatureFunction
 from lgp.refinement.program import Program
 
 #: IPOPT stops short of optimality whose last iterate is still a solution if it is feasible
@@ -21,7 +22,8 @@ class NlpOptions:
     max_iter: int = 300
     tol: float = 1e-6
     constr_tol: float = 1e-6
-    # exact | linear-distances (distances linear in the poses, pose curvature kept) |
+    # linear-distances (distances linear in the poses of their bodies, the poses' curvature
+    # kept; "exact" is the same: coal's witnesses give no second derivative) |
     # flat-distances (distance rows linear in q: no curvature at all) | limited-memory
     hessian: str = "exact"
     print_level: int = 0
@@ -62,8 +64,8 @@ def solve_program(program: Program, options: NlpOptions = NlpOptions()) -> NlpRe
                          float("inf"), program.infeasible[0].split(":")[0], 0.0, program.x0)
     opts = _ipopt_opts(options)
     rows = expanded(program)
-    if options.hessian in ("linear-distances", "flat-distances"):
-        opts["hess_lag"] = hessian_of_lagrangian(program, rows, options.hessian == "linear-distances")
+    if options.hessian != "limited-memory":
+        opts["hess_lag"] = hessian_of_lagrangian(program, rows, options.hessian != "flat-distances")
     if options.deadline is not None:
         deadline = _Deadline(options.deadline, program.x.shape[0], program.g.shape[0])
         opts["iteration_callback"] = deadline
@@ -79,22 +81,50 @@ def solve_program(program: Program, options: NlpOptions = NlpOptions()) -> NlpRe
                      viol, worst, time.perf_counter() - t0, x)
 
 
-def expanded(program: Program) -> ca.Function:
-    """x -> (f, named rows) as an SX function: evaluated and differentiated far faster than
-    the MX graph, and small enough to build in milliseconds (the pose columns of the distance
-    rows stay MX: expanded, they take seconds to differentiate)."""
+@dataclass
+class NamedRows:
+    """The named rows c(z) and the cost f(x) as SX functions; the rows on the variables
+    `cols` they depend on (z = x[cols], the keyframes), so that differentiating them costs
+    milliseconds. The cost Σ‖q_{i+1} − q_i‖² is quadratic: its Hessian is the constant `hess_f`."""
+
+    cols: np.ndarray
+    rows: ca.Function  # z -> c
+    cost: ca.Function  # x -> f
+    hess_f: ca.DM
+
+    @property
+    def size(self) -> int:
+        return int(self.rows.size1_out(0))
+
+
+def expanded(program: Program) -> NamedRows:
+    """The named rows and the cost of a program as SX functions (evaluated and differentiated
+    far faster than the MX graph)."""
+    xs = ca.SX.sym("x", program.x.shape[0])
     curved = program.curved if program.curved is not None else ca.MX(0, 1)
-    return ca.Function("rows", [program.x], [program.f, curved]).expand()
+    f_s, c_s = ca.Function("rows", [program.x], [program.f, curved]).expand()(xs)
+    cols = np.unique(np.array(ca.jacobian_sparsity(c_s, xs).get_triplet()[1], dtype=int))
+    zs = ca.SX.sym("z", cols.size)
+    rows = ca.Function("named_rows", [xs], [c_s])(_embed(zs, cols, xs.shape[0]))
+    hess_f = ca.evalf(ca.substitute(ca.hessian(f_s, xs)[0], xs, ca.DM.zeros(xs.shape[0])))
+    return NamedRows(cols, ca.Function("named_rows", [zs], [rows]), ca.Function("cost", [xs], [f_s]), hess_f)
 
 
-def nlp_problem(program: Program, rows: ca.Function) -> dict[str, ca.MX]:
-    """{x, f, g} with g = (named rows, dist(Pa, Pb) − margins), in the program's row order."""
+def _embed(z: ca.SX, cols: np.ndarray, n: int) -> ca.SX:
+    """The vector of size n with z at `cols` and zeros elsewhere."""
+    x = ca.SX.zeros(n)
+    for k, c in enumerate(cols.tolist()):
+        x[c] = z[k]
+    return x
+
+
+def nlp_problem(program: Program, named: NamedRows) -> dict[str, ca.MX]:
+    """{x, f, g} with g = (named rows, distances(x) − margins), in the program's row order."""
     x = program.x
-    f, g = rows(x)
-    if program.poses is not None:
-        pa, pb = program.poses
-        g = ca.vertcat(g, program.keep[0](pa, pb).T - ca.DM(program.margins))
-    return {"x": x, "f": f, "g": g}
+    g = named.rows(x[named.cols.tolist()])
+    if program.distances is not None:
+        g = ca.vertcat(g, program.keep[0](x) - ca.DM(program.margins))
+    return {"x": x, "f": named.cost(x), "g": g}
 
 
 class _Deadline(ca.Callback):
@@ -122,37 +152,25 @@ class _Deadline(ca.Callback):
         return [1.0 if time.perf_counter() >= self.deadline else 0.0]
 
 
-def hessian_of_lagrangian(program: Program, rows: ca.Function, pose_curvature: bool = True) -> ca.Function:
+def hessian_of_lagrangian(program: Program, named: NamedRows, pose_curvature: bool = True) -> ca.Function:
     """triu ∇²(σ f + Σ λ_i g_i), with each signed distance taken as linear in the poses of its
     two bodies (d ≈ d₀ + ∂d/∂P ΔP, the envelope theorem's gradient) but the curvature of the
-    poses in q kept: ∇² λ_d d(P(x)) ≈ ∇²_x (W · P(x)), W = (∂d/∂P)ᵀ λ_d held fixed. Each part
-    is differentiated on its own graph: the named rows as SX, the poses as MX."""
-    x = program.x
-    nx, n = x.shape[0], rows.size1_out(1)
-    xs, lam_fs, lam_cs = ca.SX.sym("x", nx), ca.SX.sym("lam_f"), ca.SX.sym("lam_c", n)
-    f_s, c_s = rows(xs)
-    h_rows = ca.Function("h_rows", [xs, lam_fs, lam_cs], [ca.hessian(lam_fs * f_s + ca.dot(lam_cs, c_s), xs)[0]])
+    poses in q kept (`pose_curvature`, lgp.refinement.distance_rows), or left out. The named
+    rows are differentiated as SX on the variables they depend on."""
+    x, n, nx = program.x, named.size, program.x.shape[0]
+    zs, lam_cs = ca.SX.sym("z", named.cols.size), ca.SX.sym("lam_c", n)
+    h_rows = ca.Function("h_rows", [zs, lam_cs], [ca.hessian(ca.dot(lam_cs, named.rows(zs)), zs)[0]])
     lam_f, lam_g = ca.MX.sym("lam_f"), ca.MX.sym("lam_g", program.g.shape[0])
-    h = h_rows(x, lam_f, lam_g[:n])
-    if program.poses is not None and pose_curvature:
-        h += _distance_curvature(program, x, lam_g[n:])
-    return ca.Function("hess_lag", [x, ca.MX.sym("p", 0), lam_f, lam_g], [ca.triu(h)],
+    pick = ca.DM(ca.Sparsity.triplet(nx, named.cols.size, named.cols.tolist(), list(range(named.cols.size))), 1.0)
+    h = lam_f * ca.DM(ca.triu(named.hess_f))
+    if n:
+        h += ca.triu(ca.mtimes([pick, h_rows(x[named.cols.tolist()], lam_g[:n]), pick.T]))
+    if program.distances is not None and pose_curvature:
+        curvature = CurvatureFunction(program.distances)
+        program.keep.append(curvature)
+        h += curvature(x, lam_g[n:])
+    return ca.Function("hess_lag", [x, ca.MX.sym("p", 0), lam_f, lam_g], [h],
                        ["x", "p", "lam_f", "lam_g"], ["triu_hess_gamma_x_x"])
-
-
-def _distance_curvature(program: Program, x: ca.MX, lam_d: ca.MX) -> ca.MX:
-    pa, pb = program.poses  # type: ignore[misc]
-    m = pa.shape[1]
-    wa, wb = ca.MX.sym("wa", 12, m), ca.MX.sym("wb", 12, m)
-    h_phi = ca.Function("h_phi", [x, wa, wb], [ca.hessian(ca.dot(wa, pa) + ca.dot(wb, pb), x)[0]])
-    sa, sb, lam = ca.MX.sym("sa", 12, m), ca.MX.sym("sb", 12, m), ca.MX.sym("lam", m)
-    dist = program.keep[0]
-    weighted = ca.dot(lam, dist(sa, sb).T)
-    weights = ca.Function("weights", [sa, sb, lam], [ca.gradient(weighted, sa), ca.gradient(weighted, sb)])
-    poses = ca.Function("poses", [x], [pa, pb])
-    xa, xb = poses(x)
-    w_a, w_b = weights(xa, xb, lam_d)
-    return h_phi(x, w_a, w_b)
 
 
 def _ipopt_opts(options: NlpOptions) -> dict:

@@ -13,19 +13,22 @@ The only unknowns are joint values: object poses are expressions of the keyframe
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
 import casadi as ca
 import numpy as np
 
-from lgp.geometry.pose import pose_column
+from lgp.geometry.pose import compose, pose_column, pose_from_column
 from lgp.geometry.world import World
+from lgp.refinement.distance_functions import DistanceFunction
+from lgp.refinement.distance_rows import DistanceRows, Offsets, Placement
 from lgp.refinement.keyframes import grip_width
 from lgp.refinement.layout import CheckPoint, Layout
 from lgp.refinement.modes import Mode, Switch, gripped, hand_exclusions
 from lgp.refinement.pairs import Pair, mode_pairs
-from lgp.refinement.program_parts import ObjectTrack, gripper_function, robot_fk_functions
+from lgp.refinement.program_parts import ObjectTrack, gripper_function
 
 
 @dataclass
@@ -59,7 +62,7 @@ class Program:
     infeasible: list[str] = field(default_factory=list)
     keep: list[Any] = field(default_factory=list)  # callbacks the expressions use
     curved: Any = None  # the rows g[:len(curved)] on their own (all but the distance rows)
-    poses: tuple[Any, Any] | None = None  # (Pa, Pb) 12 × M: the distance rows are dist(Pa, Pb) − margins
+    distances: DistanceRows | None = None  # the distance rows are distances(x) − margins
     candidates: Candidates | None = None
     active: np.ndarray | None = None  # which candidates are rows of the program
     margins: np.ndarray | None = None  # of the distance rows
@@ -83,40 +86,23 @@ ACTIVE_WINDOW = 0.1
 
 
 class _Builder:
-    """Collects constraint rows as MX expressions of x: kinematics is one call per check point
-    in `used` (default all; separate calls, not a map, so that each row's Jacobian only sweeps
-    the calls it depends on), bodies' poses are gathered from their outputs by index."""
+    """Collects the keyframe rows as MX expressions of x (the gripper's kinematics is one
+    call per path point it is needed at) and places bodies at check points for the distance
+    rows (`placement`, `Offsets`)."""
 
-    def __init__(self, world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None],
-                 used: list[int] | None = None):
+    def __init__(self, world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None]):
         self.world, self.layout, self.modes, self.switches = world, layout, modes, switches
         self.nq = world.nq
         self.x = ca.MX.sym("x", self.nq * layout.points)
         self.q = ca.reshape(self.x, self.nq, layout.points)
         self.rows: list[tuple[str, Any, np.ndarray, np.ndarray]] = []
         self.checks = layout.check_points()
-        self.used = list(range(len(self.checks))) if used is None else used
-        self.local = {c: k for k, c in enumerate(self.used)}
-        fks = robot_fk_functions(world)
-        self.fk: dict[str, Any] = {}
-        if self.used:
-            qc = self._qc()[:, self.used]
-            self.fk = {r: ca.horzcat(*[fn(qc[sl, j]) for j in range(len(self.used))]) for r, (fn, sl) in fks.items()}
-        self._grip_fn = {r: (gripper_function(world.robots[r]), sl) for r, (_, sl) in fks.items()}
+        self._grip_fn = {r: (gripper_function(robot), world.q_slices[r]) for r, robot in world.robots.items()}
         self._grip: dict[tuple[str, int], Any] = {}
         self.tracks = ObjectTrack(world, layout, modes, switches, self.gripper_column)
-        self._objects: dict[str, Any] = {}
-
-    def _qc(self) -> Any:
-        """q at every check point, in `Layout.check_points` order: path points, then each substep."""
-        blocks = [self.q]
-        for s in range(1, self.layout.substeps + 1):
-            alpha = s / (self.layout.substeps + 1)
-            blocks.append((1 - alpha) * self.q[:, :-1] + alpha * self.q[:, 1:])
-        return ca.horzcat(*blocks)
-
-    def _stride(self, robot: str) -> int:
-        return 1 + len(self.world.robots[robot].geometry.geometryObjects)
+        self.offsets: list[Any] = []  # 12 × 1 pose columns (DM or MX of x)
+        self.moving: list[bool] = []
+        self._offset_of: dict[Any, int] = {}
 
     def gripper_column(self, robot: str, i: int) -> Any:
         """Pose column of robot's gripper at path point i, from its own kinematics call (so the
@@ -126,22 +112,35 @@ class _Builder:
             self._grip[(robot, i)] = fn(self.q[sl, i])
         return self._grip[(robot, i)]
 
-    def _gripper_at_used(self, robot: str, ks: list[int]) -> Any:
-        return self.fk[robot][:, [k * self._stride(robot) for k in ks]]
+    def _offset(self, key: Any, column: Callable[[], Any]) -> int:
+        """Index of the offset `key`, its column made on first use."""
+        if key not in self._offset_of:
+            self._offset_of[key] = len(self.offsets)
+            column = column()
+            self.offsets.append(column)
+            self.moving.append(isinstance(column, ca.MX) and ca.depends_on(column, self.x))
+        return self._offset_of[key]
 
-    def body_matrix(self, ref: tuple, cs: list[int]) -> Any:
-        """Pose columns of a body at check points cs (all of them in `used`)."""
-        ks = [self.local[c] for c in cs]
+    def placement(self, ref: tuple, c: int) -> Placement:
+        """Where body `ref` is at check point c: on a robot joint, or in the world."""
         if ref[0] == "link":
-            k = self._stride(ref[1])
-            return self.fk[ref[1]][:, [j * k + 1 + ref[2] for j in ks]]
+            robot = self.world.robots[ref[1]]
+            g = robot.geometry.geometryObjects[ref[2]]
+            k = self._offset(ref, lambda: _se3_column(g.placement))
+            return Placement(ref[1] if g.parentJoint else None, int(g.parentJoint), c, k)
         if ref[0] == "object":
-            if ref[1] not in self._objects:
-                checks = [self.checks[c] for c in self.used]
-                self._objects[ref[1]] = self.tracks.pose_matrix(ref[1], checks, self._gripper_at_used)
-            return self._objects[ref[1]][:, ks]
+            st = self.tracks.state[self.checks[c].segments[-1]][ref[1]]
+            if st[0] == "rest":
+                return Placement(None, 0, c, self._offset(id(st), lambda: st[1]))
+            robot = self.world.robots[st[1]]
+            frame = robot.model.frames[robot.gripper_frame]
+            return Placement(st[1], int(frame.parentJoint), c, self._offset(id(st), lambda: pose_column(
+                compose(pose_from_column(_se3_column(frame.placement)), pose_from_column(st[2])))))
         pose = self.world.scene.body(ref[1]).pose
-        return ca.repmat(ca.DM(pose_column((pose[:3, :3], pose[:3, 3]))), 1, len(cs))
+        return Placement(None, 0, c, self._offset(ref, lambda: ca.DM(pose_column((pose[:3, :3], pose[:3, 3])))))
+
+    def moves(self, p: Placement) -> bool:
+        return p.robot is not None or self.moving[p.offset]
 
     def object_frames(self) -> list[Any]:
         """Per object, its 12 × (N+1) pose columns at the path points."""
@@ -157,36 +156,41 @@ class _Builder:
         return ca.sumsqr(dq)
 
 
+def _se3_column(m: Any) -> ca.DM:
+    return ca.DM(pose_column((np.array(m.rotation), np.array(m.translation))))
+
+
 @dataclass
 class Candidates:
     """Every (pair, check point) distance row the program could hold, in a fixed order
-    (`keys[m] = (body_a, body_b, check)`); `distances(x)` [m] evaluates them all, so rows
-    left out of the program can be checked after solving."""
+    (`keys[m] = (body_a, body_b, check)`), with the bodies' placements; `distances(x)` [m]
+    evaluates them all, so rows left out of the program can be checked after solving."""
 
-    pa: Any
-    pb: Any
-    geoms_a: list[Any]
-    geoms_b: list[Any]
+    world: World
+    layout: Layout
+    placements: tuple[list[Placement], list[Placement]]
+    geoms: tuple[list[Any], list[Any]]
     margins: np.ndarray
     keys: list[tuple]
-    x: Any
+    offsets: Offsets
+    all_rows: DistanceRows | None = None
+
+    def __post_init__(self) -> None:
+        if self.margins.size:
+            cap = float(self.margins.max()) + ACTIVE_WINDOW + 0.05  # farther pairs only need to be far
+            self.all_rows = self.rows(np.arange(self.margins.size), cap)
+
+    def rows(self, idx: np.ndarray, cap: float) -> DistanceRows:
+        """The distance rows of candidates idx."""
+        sides = tuple([side[i] for i in idx] for side in self.placements)
+        geoms = tuple([side[i] for i in idx] for side in self.geoms)
+        return DistanceRows(self.world, self.layout, sides, geoms, self.offsets, cap)  # type: ignore[arg-type]
 
     def distances(self, x: np.ndarray) -> np.ndarray:
         """Every candidate's distance [m] at x (capped beyond margin + ACTIVE_WINDOW + 5 cm)."""
-        if not self.margins.size:
+        if self.all_rows is None:
             return np.zeros(0)
-        return np.array(self._evaluator()(x)).ravel()
-
-    def _evaluator(self) -> ca.Function:
-        """x -> all candidate distances, capped above the active window (bounding spheres skip
-        the far pairs), built on first use (its callback kept alive here)."""
-        if not hasattr(self, "_all"):
-            from lgp.geometry.distance import PairDistances
-
-            cap = float(self.margins.max()) + ACTIVE_WINDOW + 0.05  # farther pairs only need to be far
-            self._dist = PairDistances(self.geoms_a, self.geoms_b, cap=cap, name="all_pairs")
-            self._all = ca.Function("all_pairs", [self.x], [self._dist(self.pa, self.pb)])
-        return self._all
+        return self.all_rows.distances(np.asarray(x, dtype=float).ravel())
 
     def near(self, x: np.ndarray, window: float) -> np.ndarray:
         """Rows within `window` [m] of their margin at x."""
@@ -194,7 +198,7 @@ class Candidates:
 
 
 def candidates(world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None]) -> Candidates:
-    """All distance rows of a skeleton's program (kinematics at every check point)."""
+    """All distance rows of a skeleton's program."""
     return _collisions(_Builder(world, layout, modes, switches))
 
 
@@ -202,19 +206,20 @@ def build_program(world: World, layout: Layout, modes: list[Mode], switches: lis
                   x0: np.ndarray | None = None, active: np.ndarray | None = None,
                   cands: Candidates | None = None) -> Program:
     """Assemble the NLP of one skeleton; nothing is solved here. Distance rows: the candidates
-    in `active` (a mask), else those near at x0 (all without x0); kinematics is evaluated only
-    at the check points these rows need."""
+    in `active` (a mask), else those near at x0 (all without x0)."""
     cands = cands if cands is not None else candidates(world, layout, modes, switches)
     if active is None:
         active = cands.near(x0, ACTIVE_WINDOW) if x0 is not None else np.ones(cands.margins.size, dtype=bool)
-    idx = np.flatnonzero(active).tolist()
-    b = _Builder(world, layout, modes, switches, sorted({cands.keys[i][2] for i in idx}))
+    idx = np.flatnonzero(active)
+    b = _Builder(world, layout, modes, switches)
     b.rows += b.tracks.keyframe_rows()
     g, lbg, ubg, blocks, infeasible = _stack_rows(b)
     curved = g
-    pa, pb, margins, dist = _select(b, cands, idx)
-    if dist is not None:
-        g = ca.vertcat(g, dist(pa, pb).T - ca.DM(margins))
+    margins, rows, fn = cands.margins[idx], None, None
+    if idx.size:
+        rows = cands.rows(idx, float(margins.max()) + DISTANCE_CAP)
+        fn = DistanceFunction(rows)
+        g = ca.vertcat(g, fn(b.x) - ca.DM(margins))
         blocks.append(Block("collisions", int(lbg.size), int(margins.size)))
         lbg = np.concatenate([lbg, np.zeros(margins.size)])
         ubg = np.concatenate([ubg, np.full(margins.size, np.inf)])
@@ -222,29 +227,8 @@ def build_program(world: World, layout: Layout, modes: list[Mode], switches: lis
     frames = ca.Function("frames", [b.x], b.object_frames())
     start = np.tile(world.q_start(), layout.points) if x0 is None else x0
     return Program(layout, b.nq, b.x, b.cost(), g, lbg, ubg, lbx, ubx, start, blocks, modes, switches,
-                   frames, b.tracks.objects, infeasible, [dist], curved, None if dist is None else (pa, pb),
-                   cands, active, margins if dist is not None else None)
-
-
-def _select(b: _Builder, cands: Candidates, idx: list[int]) -> tuple[Any, Any, np.ndarray, Any]:
-    """Poses of the rows idx gathered pair by pair, margins, one batched distance callback."""
-    from lgp.geometry.distance import PairDistances
-
-    if not idx:
-        return None, None, np.zeros(0), None
-    groups: dict[tuple, list[int]] = {}
-    for i in idx:
-        groups.setdefault(cands.keys[i][:2], []).append(i)
-    blocks_a, blocks_b, order = [], [], []
-    for (ra, rb), rows in groups.items():
-        cs = [cands.keys[i][2] for i in rows]
-        blocks_a.append(b.body_matrix(ra, cs))
-        blocks_b.append(b.body_matrix(rb, cs))
-        order += rows
-    margins = cands.margins[order]
-    dist = PairDistances([cands.geoms_a[i] for i in order], [cands.geoms_b[i] for i in order],
-                         cap=float(margins.max()) + DISTANCE_CAP, name="collisions")
-    return ca.horzcat(*blocks_a), ca.horzcat(*blocks_b), margins, dist
+                   frames, b.tracks.objects, infeasible, [fn], curved, rows, cands, active,
+                   margins if idx.size else None)
 
 
 def _bounds(world: World, layout: Layout, modes: list[Mode],
@@ -283,9 +267,9 @@ def _active_pairs(b: _Builder, c: CheckPoint, cache: dict[int, list[Pair]]) -> d
 
 
 def _collisions(b: _Builder) -> Candidates:
-    """Poses (12 × M) of both bodies of every pair at every check point where it must keep
-    apart, gathered pair by pair, with their margins. Pairs no decision variable can move are
-    left out (the start check covers them)."""
+    """Placements of both bodies of every pair at every check point where it must keep apart,
+    with their margins. Pairs no decision variable can move are left out (the start check
+    covers them)."""
     cache: dict[int, list[Pair]] = {}
     where: dict[tuple, list[tuple[int, float]]] = {}
     for ci, c in enumerate(b.checks):
@@ -293,21 +277,20 @@ def _collisions(b: _Builder) -> Candidates:
             continue  # q_0 is given; its validity is checked before solving
         for key, margin in _active_pairs(b, c, cache).items():
             where.setdefault(key, []).append((ci, margin))
-    blocks_a, blocks_b, geoms_a, geoms_b, margins, keys = [], [], [], [], [], []
+    side_a, side_b, geoms_a, geoms_b, margins, keys = [], [], [], [], [], []
     for (ra, rb), hits in sorted(where.items(), key=repr):
-        cs = [c for c, _ in hits]
-        pa, pb = b.body_matrix(ra, cs), b.body_matrix(rb, cs)
-        if not (ca.depends_on(pa, b.x) or ca.depends_on(pb, b.x)):
-            continue
-        blocks_a.append(pa)
-        blocks_b.append(pb)
-        geoms_a += [b.world.shapes[ra]] * len(cs)
-        geoms_b += [b.world.shapes[rb]] * len(cs)
-        margins += [m for _, m in hits]
-        keys += [(ra, rb, c) for c in cs]
-    if not margins:
-        return Candidates(ca.MX(12, 0), ca.MX(12, 0), [], [], np.zeros(0), [], b.x)
-    return Candidates(ca.horzcat(*blocks_a), ca.horzcat(*blocks_b), geoms_a, geoms_b, np.array(margins), keys, b.x)
+        for c, m in hits:
+            pa, pb = b.placement(ra, c), b.placement(rb, c)
+            if not (b.moves(pa) or b.moves(pb)):
+                continue
+            side_a.append(pa)
+            side_b.append(pb)
+            geoms_a.append(b.world.shapes[ra])
+            geoms_b.append(b.world.shapes[rb])
+            margins.append(m)
+            keys.append((ra, rb, c))
+    return Candidates(b.world, b.layout, (side_a, side_b), (geoms_a, geoms_b), np.array(margins, dtype=float),
+                      keys, Offsets(b.x, b.offsets))
 
 
 def _stack_rows(b: _Builder) -> tuple[Any, np.ndarray, np.ndarray, list[Block], list[str]]:

@@ -2,8 +2,8 @@
 finite differences of gradients, on the Panda pick-and-place keyframe program:
 
 * flat: exactly ∇²(σ f + λ_c · named rows), the distance rows contributing nothing;
-* linear-distances: that plus ∇²_x (W · P(x)) with W = (∂d/∂P)ᵀ λ_d frozen at x, i.e. every
-  signed distance linear in the poses of its two bodies, the poses' curvature in q kept.
+* linear-distances: that plus the curvature of the distance rows with their witnesses frozen
+  (every signed distance linear in the poses of its two bodies, the poses' curvature in q kept).
 """
 
 from __future__ import annotations
@@ -48,12 +48,11 @@ def _point(prog, world, seed: int):  # type: ignore[no-untyped-def]
 @pytest.mark.parametrize("seed", [0, 1])
 def test_flat_hessian_is_the_exact_hessian_of_the_named_rows(program, seed: int) -> None:  # type: ignore[no-untyped-def]
     prog, world = program
-    rows = expanded(prog)
-    hess = hessian_of_lagrangian(prog, rows, pose_curvature=False)
+    named = expanded(prog)
+    hess = hessian_of_lagrangian(prog, named, pose_curvature=False)
     x, sigma, lam = _point(prog, world, seed)
-    n = rows.size1_out(1)
-    f, c = rows(prog.x)
-    grad = ca.Function("grad", [prog.x], [ca.gradient(sigma * f + ca.dot(ca.DM(lam[:n]), c), prog.x)])
+    f, c = named.cost(prog.x), named.rows(prog.x[named.cols.tolist()])
+    grad = ca.Function("grad", [prog.x], [ca.gradient(sigma * f + ca.dot(ca.DM(lam[:named.size]), c), prog.x)])
     h = _full(np.array(hess(x, [], sigma, lam)))
     fd = central_jacobian(grad, x)
     assert np.abs(h - fd).max() < 1e-5 * max(1.0, np.abs(fd).max())
@@ -61,22 +60,14 @@ def test_flat_hessian_is_the_exact_hessian_of_the_named_rows(program, seed: int)
 
 
 @pytest.mark.parametrize("seed", [0, 1])
-def test_linear_distances_add_the_pose_curvature_with_frozen_weights(program, seed: int) -> None:  # type: ignore[no-untyped-def]
+def test_linear_distances_add_the_distance_rows_curvature(program, seed: int) -> None:  # type: ignore[no-untyped-def]
+    """The curvature itself is checked against the CasADi kinematics in test_distance_rows."""
     prog, world = program
-    rows = expanded(prog)
+    named = expanded(prog)
     x, sigma, lam = _point(prog, world, seed)
-    n = rows.size1_out(1)
-    flat = _full(np.array(hessian_of_lagrangian(prog, rows, pose_curvature=False)(x, [], sigma, lam)))
-    full = _full(np.array(hessian_of_lagrangian(prog, rows, pose_curvature=True)(x, [], sigma, lam)))
-    pa, pb = prog.poses
-    poses = ca.Function("poses", [prog.x], [pa, pb])
-    dist = prog.keep[0]
-    sa, sb = ca.MX.sym("sa", *pa.shape), ca.MX.sym("sb", *pb.shape)
-    weights = ca.Function("w", [sa, sb], [ca.jacobian(ca.dot(ca.DM(lam[n:]), dist(sa, sb).T), ca.vertcat(ca.vec(sa), ca.vec(sb)))])
-    wa, wb = (np.array(v) for v in poses(x))
-    w = np.array(weights(wa, wb)).ravel()  # frozen at x
-    wa_, wb_ = w[: pa.numel()].reshape(pa.shape, order="F"), w[pa.numel():].reshape(pb.shape, order="F")
-    grad = ca.Function("grad", [prog.x], [ca.gradient(ca.dot(ca.DM(wa_), pa) + ca.dot(ca.DM(wb_), pb), prog.x)])
-    fd = central_jacobian(grad, x)
-    assert np.abs((full - flat) - fd).max() < 1e-5 * max(1.0, np.abs(fd).max())
-    assert np.abs(fd).max() > 1e-3  # the distance rows do curve through the poses
+    flat = np.array(hessian_of_lagrangian(prog, named, pose_curvature=False)(x, [], sigma, lam))
+    full = np.array(hessian_of_lagrangian(prog, named, pose_curvature=True)(x, [], sigma, lam))
+    rows = prog.distances
+    curvature = np.array(ca.DM(rows.curvature_sparsity, rows.curvature(x, lam[named.size:])))
+    assert np.abs((full - flat) - curvature).max() < 1e-12
+    assert np.abs(curvature).max() > 1e-3  # the distance rows do curve
