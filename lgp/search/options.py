@@ -34,6 +34,7 @@ class SolveOptions:
     nlp: NlpOptions = field(default_factory=NlpOptions)
     keyframe_hessian: str = "linear-distances"
     search_keyframe_iter: int = 150  # IPOPT iterations before the search calls a keyframe program infeasible
+    keyframe_attempts: int = 2  # IPOPT runs from different noise before a keyframe program counts as infeasible
     # when the search solves prefix keyframe programs: "on-failure" (of a complete skeleton's, at
     # the action it blames) or "every-node" (of every node before it is expanded, as in rai's MBTS)
     prefix_bounds: str = "on-failure"

@@ -27,6 +27,9 @@ from lgp.verify.certificate import Certificate, certify
 OUT_OF_TIME = ("Maximum_WallTime_Exceeded", "Maximum_CpuTime_Exceeded")
 #: check points per step of the repair solve, relative to the scene's
 REPAIR_SUBSTEPS = 3
+#: noise [rad or m] on warm starts, and on a failed keyframe program's retries (measured on
+#: tower-5's keyframes: from 0.01 again, 2 of 3 retries stay in the infeasible basin; from 0.1, none)
+WARM_NOISE, RETRY_NOISE = 0.01, 0.1
 
 
 def failure_status(result: NlpResult) -> str:
@@ -76,21 +79,33 @@ class KeyframeBound:
         return f"keyframes infeasible{at} ({r.status}); worst: {r.worst} by {r.violation:.3g}"
 
 
-def skeleton_rng(skeleton: Skeleton, seed: int) -> np.random.Generator:
+def skeleton_rng(skeleton: Skeleton, seed: int, attempt: int = 0) -> np.random.Generator:
     """Noise that depends on the seed and the skeleton only, not on the search order."""
-    return np.random.default_rng([seed, zlib.crc32(str(skeleton).encode())])
+    key = [seed, zlib.crc32(str(skeleton).encode())]
+    return np.random.default_rng(key + [attempt] if attempt else key)
 
 
 def keyframe_bound(problem: Problem, skeleton: Skeleton, options: SolveOptions,
                    q0: np.ndarray | None = None, deadline: float | None = None) -> KeyframeBound:
-    """Solve the keyframe program, warm-started from q0 (T+1, nq) or the start pose."""
+    """Solve the keyframe program, warm-started from q0 (T+1, nq) or the start pose. IPOPT's
+    "infeasible" is a local verdict: a program that fails is solved again from other noise
+    (`options.keyframe_attempts` in all) before it counts as infeasible."""
     t0 = time.perf_counter()
     world = problem.world
     switches, modes = problem.modes(skeleton)
     layout = Layout(len(skeleton), 1, 0)
     q0 = np.tile(world.q_start(), (layout.points, 1)) if q0 is None else q0
-    x0 = _perturbed(world, q0.ravel(), skeleton_rng(skeleton, options.seed))
-    prog, res = _solve_stage(world, layout, modes, switches, x0, options, options.keyframe_hessian, deadline)
+    best: tuple[Program, NlpResult] | None = None
+    for attempt in range(max(1, options.keyframe_attempts)):
+        x0 = _perturbed(world, q0.ravel(), skeleton_rng(skeleton, options.seed, attempt),
+                        RETRY_NOISE if attempt else WARM_NOISE)
+        prog, res = _solve_stage(world, layout, modes, switches, x0, options, options.keyframe_hessian, deadline)
+        if best is None or res.success or res.status in OUT_OF_TIME or res.violation < best[1].violation:
+            best = (prog, res)  # of infeasible attempts, the nearest to feasible tells what to blame
+        settled = res.success or res.status in OUT_OF_TIME or res.status.startswith("structurally")
+        if settled or (deadline is not None and time.perf_counter() >= deadline):
+            break
+    prog, res = best
     bound = KeyframeBound(skeleton, res, prog.q_of(res.x), 0.0)
     if not res.success and len(skeleton):
         bound.blame = int(np.argmax(action_violations(prog, res.x)))
@@ -196,7 +211,7 @@ def _interpolate(keys: np.ndarray, steps: int) -> np.ndarray:
     return np.concatenate(pts)
 
 
-def _perturbed(world: World, x: np.ndarray, rng: np.random.Generator, scale: float = 0.01) -> np.ndarray:
+def _perturbed(world: World, x: np.ndarray, rng: np.random.Generator, scale: float = WARM_NOISE) -> np.ndarray:
     """Seeded noise on the free points (breaks the symmetry of straight lines through
     obstacle centres), clipped to the joint limits."""
     noise = rng.normal(scale=scale, size=x.shape)
