@@ -158,7 +158,11 @@ class Narrowphase:
     ) -> None:
         self.geoms = (list(geoms_a), list(geoms_b))  # keep the geometries alive for coal
         self.cap = cap
-        self.solvers = [coal.ComputeDistance(a, b) for a, b in zip(*self.geoms)]
+        shared: dict[tuple[int, int], coal.ComputeDistance] = {}  # one solver per pair of geometries
+        for a, b in zip(*self.geoms):
+            if (id(a), id(b)) not in shared:
+                shared[(id(a), id(b))] = coal.ComputeDistance(a, b)
+        self.solvers = [shared[(id(a), id(b))] for a, b in zip(*self.geoms)]
         self.requests = _shared_chains(*self.geoms)
         self.bounds = (self._bounding_spheres(self.geoms[0]), self._bounding_spheres(self.geoms[1]))
         self.result = coal.DistanceResult()
@@ -169,10 +173,13 @@ class Narrowphase:
     @staticmethod
     def _bounding_spheres(geoms: list[coal.CollisionGeometry]) -> tuple[np.ndarray, np.ndarray]:
         """Local centres (M, 3) and radii (M,) [m] of spheres bounding each geometry."""
-        for g in geoms:
+        unique = {id(g): g for g in geoms}
+        spheres = {}
+        for key, g in unique.items():
             g.computeLocalAABB()
-        centres = np.array([np.array(g.aabb_center, dtype=float) for g in geoms]).reshape(-1, 3)
-        return centres, np.array([float(g.aabb_radius) for g in geoms])
+            spheres[key] = (np.array(g.aabb_center, dtype=float), float(g.aabb_radius))
+        centres = np.array([spheres[id(g)][0] for g in geoms]).reshape(-1, 3)
+        return centres, np.array([spheres[id(g)][1] for g in geoms])
 
     def witnesses(self, pa: np.ndarray, pb: np.ndarray) -> Witnesses:
         """Distances and world witness points of every pair at poses Pa, Pb (12, M)."""

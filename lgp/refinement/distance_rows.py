@@ -162,8 +162,8 @@ class DistanceRows:
         self._checks = {r: [checks[c] for c in cs] for r, cs in self.used.items()}
         self.sides = [_Side(world, layout, s, self.used, offsets) for s in sides]
         self._last: tuple[np.ndarray, _State] | None = None
-        self.jacobian_sparsity, self._jac_entries = self._jacobian_pattern()
-        self._hess: tuple[ca.Sparsity, list] | None = None
+        self._jac: tuple[ca.Sparsity, np.ndarray, list] | None = None
+        self._hess: tuple[ca.Sparsity, np.ndarray, list] | None = None
 
     # ---- evaluation -------------------------------------------------------------------------
     def distances(self, x: np.ndarray) -> np.ndarray:
@@ -240,19 +240,25 @@ class DistanceRows:
         l = state.local[s][rows]
         return np.hstack([l[:, 0:1] * mu, l[:, 1:2] * mu, l[:, 2:3] * mu, mu])
 
+    @property
+    def jacobian_sparsity(self) -> ca.Sparsity:
+        if self._jac is None:
+            self._jac = self._jacobian_pattern()
+        return self._jac[0]
+
     def jacobian(self, x: np.ndarray) -> np.ndarray:
         """Nonzeros of ∂d/∂x in `jacobian_sparsity` order."""
+        sp = self.jacobian_sparsity
+        _, mapping, entries = self._jac  # type: ignore[misc]
         state = self._state(x)
         values = []
         for s, sign in ((0, -1.0), (1, 1.0)):
             grads, grad_b = self._side_gradients(state, s, sign * state.n)
-            for kind, r, pos, col, coef in self._jac_entries[s]:
+            for kind, r, pos, col, coef in entries[s]:
                 values.append((grads[r] if kind == "q" else grad_b)[pos, col] * coef)
-        nz = np.bincount(self._jac_map, weights=np.concatenate(values) if values else np.zeros(0),
-                         minlength=self.jacobian_sparsity.nnz())
-        return nz
+        return np.bincount(mapping, weights=np.concatenate(values) if values else np.zeros(0), minlength=sp.nnz())
 
-    def _jacobian_pattern(self) -> tuple[ca.Sparsity, list]:
+    def _jacobian_pattern(self) -> tuple[ca.Sparsity, np.ndarray, list]:
         """The structural nonzeros of ∂d/∂x, and per side the gather (kind, robot, row
         positions, columns, coefficients) that produces their values in triplet order."""
         rows_all, cols_all, entries = [], [], []
@@ -285,8 +291,7 @@ class DistanceRows:
         rows_cat = np.concatenate(rows_all).astype(int) if rows_all else np.zeros(0, dtype=int)
         cols_cat = np.concatenate(cols_all).astype(int) if cols_all else np.zeros(0, dtype=int)
         sp, mapping = ca.Sparsity.triplet(self.size, self.nx, rows_cat.tolist(), cols_cat.tolist(), True)
-        self._jac_map = np.array(mapping, dtype=int)
-        return sp, entries
+        return sp, np.array(mapping, dtype=int), entries
 
     # ---- curvature --------------------------------------------------------------------------
     @property

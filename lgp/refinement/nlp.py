@@ -63,13 +63,12 @@ def solve_program(program: Program, options: NlpOptions = NlpOptions()) -> NlpRe
         return NlpResult(False, "structurally infeasible: " + program.infeasible[0], 0, float("nan"),
                          float("inf"), program.infeasible[0].split(":")[0], 0.0, program.x0)
     opts = _ipopt_opts(options)
-    rows = expanded(program)
     if options.hessian != "limited-memory":
-        opts["hess_lag"] = hessian_of_lagrangian(program, rows, options.hessian != "flat-distances")
+        opts["hess_lag"] = hessian_of_lagrangian(program, options.hessian != "flat-distances")
     if options.deadline is not None:
         deadline = _Deadline(options.deadline, program.x.shape[0], program.g.shape[0])
         opts["iteration_callback"] = deadline
-    solver = ca.nlpsol("refine", "ipopt", nlp_problem(program, rows), opts)
+    solver = ca.nlpsol("refine", "ipopt", nlp_problem(program), opts)
     out = solver(x0=program.x0, lbx=program.lbx, ubx=program.ubx, lbg=program.lbg, ubg=program.ubg)
     stats = solver.stats()
     if stats["return_status"] == "User_Requested_Stop":
@@ -81,50 +80,32 @@ def solve_program(program: Program, options: NlpOptions = NlpOptions()) -> NlpRe
                      viol, worst, time.perf_counter() - t0, x)
 
 
-@dataclass
-class NamedRows:
-    """The named rows c(z) and the cost f(x) as SX functions; the rows on the variables
-    `cols` they depend on (z = x[cols], the keyframes), so that differentiating them costs
-    milliseconds. The cost Σ‖q_{i+1} − q_i‖² is quadratic: its Hessian is the constant `hess_f`."""
-
-    cols: np.ndarray
-    rows: ca.Function  # z -> c
-    cost: ca.Function  # x -> f
-    hess_f: ca.DM
-
-    @property
-    def size(self) -> int:
-        return int(self.rows.size1_out(0))
-
-
-def expanded(program: Program) -> NamedRows:
-    """The named rows and the cost of a program as SX functions (evaluated and differentiated
-    far faster than the MX graph)."""
-    xs = ca.SX.sym("x", program.x.shape[0])
-    curved = program.curved if program.curved is not None else ca.MX(0, 1)
-    f_s, c_s = ca.Function("rows", [program.x], [program.f, curved]).expand()(xs)
-    cols = np.unique(np.array(ca.jacobian_sparsity(c_s, xs).get_triplet()[1], dtype=int))
-    zs = ca.SX.sym("z", cols.size)
-    rows = ca.Function("named_rows", [xs], [c_s])(_embed(zs, cols, xs.shape[0]))
-    hess_f = ca.evalf(ca.substitute(ca.hessian(f_s, xs)[0], xs, ca.DM.zeros(xs.shape[0])))
-    return NamedRows(cols, ca.Function("named_rows", [zs], [rows]), ca.Function("cost", [xs], [f_s]), hess_f)
-
-
-def _embed(z: ca.SX, cols: np.ndarray, n: int) -> ca.SX:
-    """The vector of size n with z at `cols` and zeros elsewhere."""
-    x = ca.SX.zeros(n)
-    for k, c in enumerate(cols.tolist()):
-        x[c] = z[k]
-    return x
-
-
-def nlp_problem(program: Program, named: NamedRows) -> dict[str, ca.MX]:
+def nlp_problem(program: Program) -> dict[str, ca.MX]:
     """{x, f, g} with g = (named rows, distances(x) − margins), in the program's row order."""
     x = program.x
-    g = named.rows(x[named.cols.tolist()])
+    g = program.curved
     if program.distances is not None:
         g = ca.vertcat(g, program.keep[0](x) - ca.DM(program.margins))
-    return {"x": x, "f": named.cost(x), "g": g}
+    return {"x": x, "f": ca.Function("cost", [x], [program.f]).expand()(x), "g": g}
+
+
+def cost_hessian(program: Program) -> ca.DM:
+    """∇² Σ_i ‖q_{i+1} − q_i‖² (constant): 2 on the diagonal at q_0 and q_N, 4 between, −2
+    between consecutive points, per coordinate."""
+    n, nq = program.layout.points, program.nq
+    rows, cols, vals = [], [], []
+    for i in range(n):
+        for j in range(nq):
+            k = i * nq + j
+            rows.append(k), cols.append(k), vals.append(2.0 if i in (0, n - 1) else 4.0)
+            if i + 1 < n:
+                rows += [k, k + nq]
+                cols += [k + nq, k]
+                vals += [-2.0, -2.0]
+    sp, mapping = ca.Sparsity.triplet(n * nq, n * nq, rows, cols, True)
+    nz = np.zeros(sp.nnz())
+    np.add.at(nz, np.array(mapping, dtype=int), 0.0 if n == 1 else np.array(vals))
+    return ca.DM(sp, nz)
 
 
 class _Deadline(ca.Callback):
@@ -152,19 +133,18 @@ class _Deadline(ca.Callback):
         return [1.0 if time.perf_counter() >= self.deadline else 0.0]
 
 
-def hessian_of_lagrangian(program: Program, named: NamedRows, pose_curvature: bool = True) -> ca.Function:
+def hessian_of_lagrangian(program: Program, pose_curvature: bool = True) -> ca.Function:
     """triu ∇²(σ f + Σ λ_i g_i), with each signed distance taken as linear in the poses of its
     two bodies (d ≈ d₀ + ∂d/∂P ΔP, the envelope theorem's gradient) but the curvature of the
     poses in q kept (`pose_curvature`, lgp.refinement.distance_rows), or left out. The named
-    rows are differentiated as SX on the variables they depend on."""
-    x, n, nx = program.x, named.size, program.x.shape[0]
-    zs, lam_cs = ca.SX.sym("z", named.cols.size), ca.SX.sym("lam_c", n)
-    h_rows = ca.Function("h_rows", [zs, lam_cs], [ca.hessian(ca.dot(lam_cs, named.rows(zs)), zs)[0]])
+    rows' Hessian is the skeleton's (lgp.refinement.named_rows), built once for all layouts."""
+    x, named, nx = program.x, program.named, program.x.shape[0]
+    n, cols = named.size, program.named_cols.tolist()  # type: ignore[union-attr]
     lam_f, lam_g = ca.MX.sym("lam_f"), ca.MX.sym("lam_g", program.g.shape[0])
-    pick = ca.DM(ca.Sparsity.triplet(nx, named.cols.size, named.cols.tolist(), list(range(named.cols.size))), 1.0)
-    h = lam_f * ca.DM(ca.triu(named.hess_f))
+    h = lam_f * ca.triu(cost_hessian(program))
     if n:
-        h += ca.triu(ca.mtimes([pick, h_rows(x[named.cols.tolist()], lam_g[:n]), pick.T]))
+        pick = ca.DM(ca.Sparsity.triplet(nx, len(cols), cols, list(range(len(cols)))), 1.0)
+        h += ca.triu(ca.mtimes([pick, named.hessian()(x[cols], lam_g[:n]), pick.T]))
     if program.distances is not None and pose_curvature:
         curvature = CurvatureFunction(program.distances)
         program.keep.append(curvature)

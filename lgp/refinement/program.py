@@ -25,19 +25,11 @@ from lgp.geometry.world import World
 from lgp.refinement.distance_functions import DistanceFunction
 from lgp.refinement.distance_rows import DistanceRows, Offsets, Placement
 from lgp.refinement.keyframes import grip_width
+from lgp.refinement.named_rows import Block, NamedRows, named_rows
 from lgp.refinement.layout import CheckPoint, Layout
 from lgp.refinement.modes import Mode, Switch, gripped, hand_exclusions
 from lgp.refinement.pairs import Pair, mode_pairs
 from lgp.refinement.program_parts import ObjectTrack, gripper_function
-
-
-@dataclass
-class Block:
-    """Rows `start .. start+size` of g are the constraint block `name`."""
-
-    name: str
-    start: int
-    size: int
 
 
 @dataclass
@@ -61,7 +53,8 @@ class Program:
     objects: list[str]
     infeasible: list[str] = field(default_factory=list)
     keep: list[Any] = field(default_factory=list)  # callbacks the expressions use
-    curved: Any = None  # the rows g[:len(curved)] on their own (all but the distance rows)
+    named: NamedRows | None = None  # the rows g[:named.size]: named.rows(x[named_cols])
+    named_cols: np.ndarray | None = None
     distances: DistanceRows | None = None  # the distance rows are distances(x) − margins
     candidates: Candidates | None = None
     active: np.ndarray | None = None  # which candidates are rows of the program
@@ -70,6 +63,11 @@ class Program:
     def q_of(self, x: np.ndarray) -> np.ndarray:
         """Joint array (N+1, nq) of a decision vector."""
         return np.asarray(x, dtype=float).reshape(self.layout.points, self.nq)
+
+    @property
+    def curved(self) -> Any:
+        """The named rows (all but the distance rows) as an expression of x."""
+        return self.named.rows(self.x[self.named_cols.tolist()])  # type: ignore[union-attr]
 
     def block(self, name: str) -> Block:
         return next(b for b in self.blocks if b.name == name)
@@ -103,6 +101,7 @@ class _Builder:
         self.offsets: list[Any] = []  # 12 × 1 pose columns (DM or MX of x)
         self.moving: list[bool] = []
         self._offset_of: dict[Any, int] = {}
+        self._placed: dict[Any, tuple[str | None, int, int]] = {}
 
     def gripper_column(self, robot: str, i: int) -> Any:
         """Pose column of robot's gripper at path point i, from its own kinematics call (so the
@@ -123,21 +122,29 @@ class _Builder:
 
     def placement(self, ref: tuple, c: int) -> Placement:
         """Where body `ref` is at check point c: on a robot joint, or in the world."""
+        key = (ref, self.checks[c].segments[-1]) if ref[0] == "object" else ref
+        if key not in self._placed:
+            self._placed[key] = self._place(ref, self.checks[c].segments[-1])
+        robot, joint, offset = self._placed[key]
+        return Placement(robot, joint, c, offset)
+
+    def _place(self, ref: tuple, segment: int) -> tuple[str | None, int, int]:
+        """(robot or None, joint, offset) of body `ref` in segment `segment`."""
         if ref[0] == "link":
             robot = self.world.robots[ref[1]]
             g = robot.geometry.geometryObjects[ref[2]]
             k = self._offset(ref, lambda: _se3_column(g.placement))
-            return Placement(ref[1] if g.parentJoint else None, int(g.parentJoint), c, k)
+            return (ref[1] if g.parentJoint else None, int(g.parentJoint), k)
         if ref[0] == "object":
-            st = self.tracks.state[self.checks[c].segments[-1]][ref[1]]
+            st = self.tracks.state[segment][ref[1]]
             if st[0] == "rest":
-                return Placement(None, 0, c, self._offset(id(st), lambda: st[1]))
+                return (None, 0, self._offset(id(st), lambda: st[1]))
             robot = self.world.robots[st[1]]
             frame = robot.model.frames[robot.gripper_frame]
-            return Placement(st[1], int(frame.parentJoint), c, self._offset(id(st), lambda: pose_column(
+            return (st[1], int(frame.parentJoint), self._offset(id(st), lambda: pose_column(
                 compose(pose_from_column(_se3_column(frame.placement)), pose_from_column(st[2])))))
         pose = self.world.scene.body(ref[1]).pose
-        return Placement(None, 0, c, self._offset(ref, lambda: ca.DM(pose_column((pose[:3, :3], pose[:3, 3])))))
+        return (None, 0, self._offset(ref, lambda: ca.DM(pose_column((pose[:3, :3], pose[:3, 3])))))
 
     def moves(self, p: Placement) -> bool:
         return p.robot is not None or self.moving[p.offset]
@@ -202,19 +209,28 @@ def candidates(world: World, layout: Layout, modes: list[Mode], switches: list[S
     return _collisions(_Builder(world, layout, modes, switches))
 
 
+def skeleton_rows(world: World, modes: list[Mode], switches: list[Switch | None]) -> NamedRows:
+    """The named rows of a skeleton on its keyframe values (any layout's programs share them)."""
+    b = _Builder(world, Layout(len(switches), 1, 0), modes, switches)
+    b.rows += b.tracks.keyframe_rows()
+    return named_rows(b.x, *_stack_rows(b))
+
+
 def build_program(world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None],
                   x0: np.ndarray | None = None, active: np.ndarray | None = None,
-                  cands: Candidates | None = None) -> Program:
+                  cands: Candidates | None = None, named: NamedRows | None = None) -> Program:
     """Assemble the NLP of one skeleton; nothing is solved here. Distance rows: the candidates
-    in `active` (a mask), else those near at x0 (all without x0)."""
+    in `active` (a mask), else those near at x0 (all without x0); `named`: the skeleton's
+    named rows if already built."""
     cands = cands if cands is not None else candidates(world, layout, modes, switches)
+    named = named if named is not None else skeleton_rows(world, modes, switches)
     if active is None:
         active = cands.near(x0, ACTIVE_WINDOW) if x0 is not None else np.ones(cands.margins.size, dtype=bool)
     idx = np.flatnonzero(active)
     b = _Builder(world, layout, modes, switches)
-    b.rows += b.tracks.keyframe_rows()
-    g, lbg, ubg, blocks, infeasible = _stack_rows(b)
-    curved = g
+    cols = named.x_cols(layout.steps, world.nq)
+    g = named.rows(b.x[cols.tolist()])
+    lbg, ubg, blocks = named.lbg, named.ubg, list(named.blocks)
     margins, rows, fn = cands.margins[idx], None, None
     if idx.size:
         rows = cands.rows(idx, float(margins.max()) + DISTANCE_CAP)
@@ -227,7 +243,7 @@ def build_program(world: World, layout: Layout, modes: list[Mode], switches: lis
     frames = ca.Function("frames", [b.x], b.object_frames())
     start = np.tile(world.q_start(), layout.points) if x0 is None else x0
     return Program(layout, b.nq, b.x, b.cost(), g, lbg, ubg, lbx, ubx, start, blocks, modes, switches,
-                   frames, b.tracks.objects, infeasible, [fn], curved, rows, cands, active,
+                   frames, b.tracks.objects, list(named.infeasible), [fn], named, cols, rows, cands, active,
                    margins if idx.size else None)
 
 

@@ -34,6 +34,10 @@ class SolveOptions:
     nlp: NlpOptions = field(default_factory=NlpOptions)
     keyframe_hessian: str = "linear-distances"
     search_keyframe_iter: int = 150  # IPOPT iterations before the search calls a keyframe program infeasible
+    # distance rows of a path program: those within this of their margin at the warm start [m]
+    # (keyframe programs: lgp.refinement.program.ACTIVE_WINDOW); measured, 3 seeds: 0.03 m
+    # instead of 0.1 m cuts tower-3's path from 870-950 to 430-750 ms, the wall's 850-1180 to 490-590
+    path_window: float = 0.03
     keyframe_attempts: int = 2  # IPOPT runs from different noise before a keyframe program counts as infeasible
     # when the search solves prefix keyframe programs: "on-failure" (of a complete skeleton's, at
     # the action it blames) or "every-node" (of every node before it is expanded, as in rai's MBTS)

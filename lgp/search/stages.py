@@ -17,7 +17,8 @@ from lgp.problem import Problem
 from lgp.refinement.layout import Layout
 from lgp.refinement.modes import Mode, Switch
 from lgp.refinement.nlp import NlpResult, solve_program
-from lgp.refinement.program import ACTIVE_WINDOW, Program, build_program, candidates
+from lgp.refinement.named_rows import NamedRows
+from lgp.refinement.program import ACTIVE_WINDOW, Program, build_program, candidates, skeleton_rows
 from lgp.refinement.trajectory import Trajectory
 from lgp.search.blame import action_violations
 from lgp.search.options import SolveOptions, path_hessian
@@ -64,6 +65,7 @@ class KeyframeBound:
     q: np.ndarray
     time_s: float
     blame: int | None = None
+    named: NamedRows | None = field(default=None, repr=False)  # the skeleton's, for its path
 
     @property
     def feasible(self) -> bool:
@@ -96,17 +98,19 @@ def keyframe_bound(problem: Problem, skeleton: Skeleton, options: SolveOptions,
     layout = Layout(len(skeleton), 1, 0)
     q0 = np.tile(world.q_start(), (layout.points, 1)) if q0 is None else q0
     best: tuple[Program, NlpResult] | None = None
+    named = skeleton_rows(world, modes, switches)
     for attempt in range(max(1, options.keyframe_attempts)):
         x0 = _perturbed(world, q0.ravel(), skeleton_rng(skeleton, options.seed, attempt),
                         RETRY_NOISE if attempt else WARM_NOISE)
-        prog, res = _solve_stage(world, layout, modes, switches, x0, options, options.keyframe_hessian, deadline)
+        prog, res = _solve_stage(world, layout, modes, switches, x0, options, options.keyframe_hessian, deadline,
+                                 named, ACTIVE_WINDOW)
         if best is None or res.success or res.status in OUT_OF_TIME or res.violation < best[1].violation:
             best = (prog, res)  # of infeasible attempts, the nearest to feasible tells what to blame
         settled = res.success or res.status in OUT_OF_TIME or res.status.startswith("structurally")
         if settled or (deadline is not None and time.perf_counter() >= deadline):
             break
     prog, res = best
-    bound = KeyframeBound(skeleton, res, prog.q_of(res.x), 0.0)
+    bound = KeyframeBound(skeleton, res, prog.q_of(res.x), 0.0, named=named)
     if not res.success and len(skeleton):
         bound.blame = int(np.argmax(action_violations(prog, res.x)))
     bound.time_s = time.perf_counter() - t0
@@ -123,21 +127,23 @@ def path_solution(problem: Problem, bound: KeyframeBound, options: SolveOptions,
     t1 = time.perf_counter()
     world, opts = problem.world, problem.scene.options
     x0 = _perturbed(world, _interpolate(bound.q, opts.steps), skeleton_rng(skeleton, options.seed + 1))
-    sol = _path(problem, sol, Layout(len(skeleton), opts.steps, opts.substeps), x0, options, deadline, t1)
+    sol = _path(problem, sol, Layout(len(skeleton), opts.steps, opts.substeps), x0, options, deadline, t1,
+                named=bound.named)
     in_time = deadline is None or time.perf_counter() < deadline
     if in_time and sol.status == "uncertified" and [c.name for c in sol.certificate.failures()] == ["collisions"]:
         dense = Layout(len(skeleton), opts.steps, (opts.substeps + 1) * REPAIR_SUBSTEPS - 1)
         repaired = _path(problem, replace(sol, stages=dict(sol.stages)), dense, sol.stages["path"].x, options,
-                         deadline, t1, "path_dense")
+                         deadline, t1, "path_dense", bound.named)
         sol = repaired if repaired.status == "solved" else sol
     return sol
 
 
 def _path(problem: Problem, sol: Solution, layout: Layout, x0: np.ndarray, options: SolveOptions,
-          deadline: float | None, t1: float, stage: str = "path") -> Solution:
+          deadline: float | None, t1: float, stage: str = "path", named: NamedRows | None = None) -> Solution:
     switches, modes = problem.modes(sol.skeleton)
     hessian = path_hessian(options.path_hessian, layout.points * problem.world.nq)
-    prog, path = _solve_stage(problem.world, layout, modes, switches, x0, options, hessian, deadline)
+    prog, path = _solve_stage(problem.world, layout, modes, switches, x0, options, hessian, deadline, named,
+                              options.path_window)
     sol.stages[stage] = path
     sol.times["path_s"] = time.perf_counter() - t1
     if not path.success:
@@ -157,14 +163,17 @@ def failed_keyframes(bound: KeyframeBound, reason: str | None = None) -> Solutio
 
 def _solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None],
                  x0: np.ndarray, options: SolveOptions, hessian: str,
-                 deadline: float | None) -> tuple[Program, NlpResult]:
-    """Solve with the distance rows near the warm start; if a row left out ends up violated,
-    add the rows near the solution and solve again from it (at most three rounds). IPOPT
-    stops at the deadline."""
+                 deadline: float | None, named: NamedRows | None, window: float) -> tuple[Program, NlpResult]:
+    """Solve with the distance rows within `window` [m] of their margin at the warm start; if
+    a row left out ends up violated, add the rows near the solution and solve again from it
+    (at most three rounds). IPOPT stops at the deadline."""
     active = None
     cands = candidates(world, layout, modes, switches)
+    named = named if named is not None else skeleton_rows(world, modes, switches)
     for _ in range(3):
-        prog = build_program(world, layout, modes, switches, x0=x0, active=active, cands=cands)
+        if active is None:
+            active = cands.near(x0, window)
+        prog = build_program(world, layout, modes, switches, x0=x0, active=active, cands=cands, named=named)
         res = solve_program(prog, replace(options.nlp, hessian=hessian, deadline=deadline))
         cands = prog.candidates
         if not res.success or cands is None or prog.active is None or prog.active.all():
@@ -172,7 +181,7 @@ def _solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list
         d = cands.distances(res.x)
         if not (~prog.active & (d < cands.margins - 1e-6)).any():
             break
-        active, x0 = prog.active | (d < cands.margins + ACTIVE_WINDOW), res.x
+        active, x0 = prog.active | (d < cands.margins + window), res.x
     return prog, res
 
 

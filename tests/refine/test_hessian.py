@@ -18,7 +18,7 @@ from finite_differences import central_jacobian
 import lgp
 from lgp.logic.skeletons import skeletons
 from lgp.refinement.layout import Layout
-from lgp.refinement.nlp import expanded, hessian_of_lagrangian
+from lgp.refinement.nlp import hessian_of_lagrangian
 from lgp.refinement.program import build_program
 
 MODELS = Path(__file__).resolve().parents[2] / "models"
@@ -48,11 +48,10 @@ def _point(prog, world, seed: int):  # type: ignore[no-untyped-def]
 @pytest.mark.parametrize("seed", [0, 1])
 def test_flat_hessian_is_the_exact_hessian_of_the_named_rows(program, seed: int) -> None:  # type: ignore[no-untyped-def]
     prog, world = program
-    named = expanded(prog)
-    hess = hessian_of_lagrangian(prog, named, pose_curvature=False)
+    hess = hessian_of_lagrangian(prog, pose_curvature=False)
     x, sigma, lam = _point(prog, world, seed)
-    f, c = named.cost(prog.x), named.rows(prog.x[named.cols.tolist()])
-    grad = ca.Function("grad", [prog.x], [ca.gradient(sigma * f + ca.dot(ca.DM(lam[:named.size]), c), prog.x)])
+    f, c = prog.f, prog.curved
+    grad = ca.Function("grad", [prog.x], [ca.gradient(sigma * f + ca.dot(ca.DM(lam[:prog.named.size]), c), prog.x)])
     h = _full(np.array(hess(x, [], sigma, lam)))
     fd = central_jacobian(grad, x)
     assert np.abs(h - fd).max() < 1e-5 * max(1.0, np.abs(fd).max())
@@ -63,11 +62,10 @@ def test_flat_hessian_is_the_exact_hessian_of_the_named_rows(program, seed: int)
 def test_linear_distances_add_the_distance_rows_curvature(program, seed: int) -> None:  # type: ignore[no-untyped-def]
     """The curvature itself is checked against the CasADi kinematics in test_distance_rows."""
     prog, world = program
-    named = expanded(prog)
     x, sigma, lam = _point(prog, world, seed)
-    flat = np.array(hessian_of_lagrangian(prog, named, pose_curvature=False)(x, [], sigma, lam))
-    full = np.array(hessian_of_lagrangian(prog, named, pose_curvature=True)(x, [], sigma, lam))
+    flat = np.array(hessian_of_lagrangian(prog, pose_curvature=False)(x, [], sigma, lam))
+    full = np.array(hessian_of_lagrangian(prog, pose_curvature=True)(x, [], sigma, lam))
     rows = prog.distances
-    curvature = np.array(ca.DM(rows.curvature_sparsity, rows.curvature(x, lam[named.size:])))
+    curvature = np.array(ca.DM(rows.curvature_sparsity, rows.curvature(x, lam[prog.named.size:])))
     assert np.abs((full - flat) - curvature).max() < 1e-12
     assert np.abs(curvature).max() > 1e-3  # the distance rows do curve
