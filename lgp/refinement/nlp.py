@@ -83,7 +83,7 @@ def solve_program(program: Program, options: NlpOptions = NlpOptions()) -> NlpRe
 def nlp_problem(program: Program) -> dict[str, ca.MX]:
     """{x, f, g} with g = (named rows, distances(x) − margins), in the program's row order."""
     x = program.x
-    g = program.curved
+    g = program.named.function()(x[program.named_cols.tolist()])  # type: ignore[union-attr]
     if program.distances is not None:
         g = ca.vertcat(g, program.keep[0](x) - ca.DM(program.margins))
     return {"x": x, "f": ca.Function("cost", [x], [program.f]).expand()(x), "g": g}
