@@ -27,6 +27,10 @@ class NlpOptions:
     # flat-distances (distance rows linear in q: no curvature at all) | limited-memory
     hessian: str = "exact"
     print_level: int = 0
+    # IPOPT's step for the constraint multipliers: measured over 5 seeds, "min-dual-infeas"
+    # takes 2-3x fewer keyframe iterations than IPOPT's default "primal" (tower-3: 15-42
+    # instead of 41-122; non-monotonic: 13-20 instead of 32-54), paths about as many
+    alpha_for_y: str = "min-dual-infeas"
     deadline: float | None = None  # time.perf_counter() at which IPOPT stops (Maximum_WallTime_Exceeded)
 
 
@@ -163,4 +167,5 @@ def _ipopt_opts(options: NlpOptions) -> dict:
         "ipopt.constr_viol_tol": options.constr_tol,
         "ipopt.hessian_approximation": "limited-memory" if options.hessian == "limited-memory" else "exact",
         "ipopt.mu_strategy": "adaptive",
+        "ipopt.alpha_for_y": options.alpha_for_y,
     }
