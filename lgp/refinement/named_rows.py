@@ -11,6 +11,8 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
+from lgp.refinement.callbacks import VectorFunction
+
 
 @dataclass
 class Block:
@@ -50,7 +52,13 @@ class NamedRows:
         """z -> c as a callback with the Jacobian built once (an MX graph calling the SX
         function directly would have nlpsol derive its Jacobian anew for every program)."""
         if self._callback is None:
-            self._callback = _RowsFunction(self.rows)
+            from lgp.geometry.joint_frames import NumericFunction
+
+            z = ca.SX.sym("z", self.cols.size)
+            jac = ca.jacobian(self.rows(z), z)
+            values, jacobian = NumericFunction(self.rows), NumericFunction(ca.Function("named_rows_jacobian", [z], [jac]))
+            self._callback = VectorFunction("named_rows", self.cols.size, self.size, lambda v: values(v)[0],
+                                            lambda v: jacobian(v)[0], jac.sparsity)
         return self._callback
 
     def x_cols(self, steps: int, nq: int) -> np.ndarray:
@@ -72,88 +80,3 @@ def named_rows(x: ca.MX, rows: Any, lbg: np.ndarray, ubg: np.ndarray, blocks: li
     c_z = ca.Function("rows", [xs], [c])(full)
     return NamedRows(ca.Function("named_rows", [z], [c_z]), cols, lbg, ubg, blocks, infeasible)
 
-
-class _RowsFunction(ca.Callback):
-    """``z -> c`` evaluated on numpy buffers, with its sparse Jacobian (`_RowsJacobian`)."""
-
-    def __init__(self, rows: ca.Function) -> None:
-        from lgp.geometry.joint_frames import NumericFunction
-
-        ca.Callback.__init__(self)
-        z = ca.SX.sym("z", rows.size1_in(0))
-        jac = ca.jacobian(rows(z), z)
-        self.sparsity = jac.sparsity()
-        self.values = NumericFunction(rows)
-        self.jac = NumericFunction(ca.Function("named_rows_jac", [z], [jac]))
-        self._jacobians: list[Any] = []
-        self.construct("named_rows", {})
-
-    def get_n_in(self) -> int:
-        return 1
-
-    def get_n_out(self) -> int:
-        return 1
-
-    def get_sparsity_in(self, i: int) -> ca.Sparsity:
-        return ca.Sparsity.dense(self.sparsity.size2(), 1)
-
-    def get_sparsity_out(self, i: int) -> ca.Sparsity:
-        return ca.Sparsity.dense(self.sparsity.size1(), 1)
-
-    def has_eval_buffer(self) -> bool:
-        return True
-
-    def eval_buffer(self, arg: tuple, res: tuple) -> int:
-        z = np.frombuffer(arg[0], dtype=np.float64, count=self.sparsity.size2())
-        np.frombuffer(res[0], dtype=np.float64)[:] = self.values(z)[0]
-        return 0
-
-    def has_jac_sparsity(self, oind: int, iind: int) -> bool:
-        return True
-
-    def get_jac_sparsity(self, oind: int, iind: int, symmetric: bool) -> ca.Sparsity:
-        return self.sparsity
-
-    def has_jacobian(self) -> bool:
-        return True
-
-    def get_jacobian(self, name: str, inames: list, onames: list, opts: dict) -> ca.Function:
-        jacobian = _RowsJacobian(name, self, inames, onames, opts)
-        self._jacobians.append(jacobian)
-        return jacobian
-
-
-class _RowsJacobian(ca.Callback):
-    """``(z, c) -> ∂c/∂z`` (sparse)."""
-
-    def __init__(self, name: str, parent: _RowsFunction, inames: list, onames: list, opts: dict) -> None:
-        ca.Callback.__init__(self)
-        self.parent, self.names = parent, (list(inames), list(onames))
-        self.construct(name, dict(opts or {}))
-
-    def get_n_in(self) -> int:
-        return 2
-
-    def get_n_out(self) -> int:
-        return 1
-
-    def get_name_in(self, i: int) -> str:
-        return self.names[0][i]
-
-    def get_name_out(self, i: int) -> str:
-        return self.names[1][i]
-
-    def get_sparsity_in(self, i: int) -> ca.Sparsity:
-        sp = self.parent.sparsity
-        return ca.Sparsity.dense(sp.size2() if i == 0 else sp.size1(), 1)
-
-    def get_sparsity_out(self, i: int) -> ca.Sparsity:
-        return self.parent.sparsity
-
-    def has_eval_buffer(self) -> bool:
-        return True
-
-    def eval_buffer(self, arg: tuple, res: tuple) -> int:
-        z = np.frombuffer(arg[0], dtype=np.float64, count=self.parent.sparsity.size2())
-        np.frombuffer(res[0], dtype=np.float64)[:] = self.parent.jac(z)[0]
-        return 0

@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
-from lgp.refinement.distance_functions import CurvatureFunction
+from lgp.refinement.callbacks import MatrixFunction
 from lgp.refinement.program import Program
 
 #: IPOPT stops short of optimality whose last iterate is still a solution if it is feasible
@@ -150,7 +150,8 @@ def hessian_of_lagrangian(program: Program, pose_curvature: bool = True) -> ca.F
         pick = ca.DM(ca.Sparsity.triplet(nx, len(cols), cols, list(range(len(cols)))), 1.0)
         h += ca.triu(ca.mtimes([pick, named.hessian()(x[cols], lam_g[:n]), pick.T]))
     if program.distances is not None and pose_curvature:
-        curvature = CurvatureFunction(program.distances)
+        rows = program.distances
+        curvature = MatrixFunction("distance_curvature", (rows.nx, rows.size), rows.curvature, rows.curvature_sparsity)
         program.keep.append(curvature)
         h += curvature(x, lam_g[n:])
     return ca.Function("hess_lag", [x, ca.MX.sym("p", 0), lam_f, lam_g], [h],

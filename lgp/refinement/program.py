@@ -22,12 +22,12 @@ import numpy as np
 
 from lgp.geometry.pose import compose, pose_column, pose_from_column
 from lgp.geometry.world import World
-from lgp.refinement.distance_functions import DistanceFunction
+from lgp.refinement.callbacks import VectorFunction
 from lgp.refinement.distance_rows import DistanceRows, Offsets, Placement
 from lgp.refinement.keyframes import grip_width
-from lgp.refinement.named_rows import Block, NamedRows, named_rows
 from lgp.refinement.layout import CheckPoint, Layout
 from lgp.refinement.modes import Mode, Switch, gripped, hand_exclusions
+from lgp.refinement.named_rows import Block, NamedRows, named_rows
 from lgp.refinement.pairs import Pair, mode_pairs
 from lgp.refinement.program_parts import ObjectTrack, gripper_function
 
@@ -234,7 +234,8 @@ def build_program(world: World, layout: Layout, modes: list[Mode], switches: lis
     margins, rows, fn = cands.margins[idx], None, None
     if idx.size:
         rows = cands.rows(idx, float(margins.max()) + DISTANCE_CAP)
-        fn = DistanceFunction(rows)
+        fn = VectorFunction("distances", rows.nx, rows.size, rows.distances, rows.jacobian,
+                            lambda: rows.jacobian_sparsity)
         g = ca.vertcat(g, fn(b.x) - ca.DM(margins))
         blocks.append(Block("collisions", int(lbg.size), int(margins.size)))
         lbg = np.concatenate([lbg, np.zeros(margins.size)])

@@ -22,21 +22,6 @@ from lgp.refinement.layout import CheckPoint, Layout
 from lgp.refinement.modes import Mode, Switch
 
 
-def robot_fk_functions(world: World) -> dict[str, tuple[ca.Function, slice]]:
-    """Per robot: q_r -> 12 × (1 + G) pose columns [gripper, collision geometries...]."""
-    out = {}
-    for name, robot in world.robots.items():
-        kin = robot.kinematics
-        frames: list[int] = [robot.gripper_frame]
-        offsets: list[Any] = [None]
-        for g in robot.geometry.geometryObjects:
-            frames.append(int(g.parentFrame))
-            # a geometry placement is given in its parent joint's frame
-            offsets.append(robot.model.frames[g.parentFrame].placement.inverse() * g.placement)
-        out[name] = (kin.function(frames, offsets), world.q_slices[name])
-    return out
-
-
 def gripper_function(robot: Any) -> ca.Function:
     """q_r -> pose column of the robot's gripper frame."""
     return robot.kinematics.function([robot.gripper_frame])

@@ -16,8 +16,8 @@ from lgp.logic.skeletons import Skeleton
 from lgp.problem import Problem
 from lgp.refinement.layout import Layout
 from lgp.refinement.modes import Mode, Switch
-from lgp.refinement.nlp import NlpResult, solve_program
 from lgp.refinement.named_rows import NamedRows
+from lgp.refinement.nlp import NlpResult, solve_program
 from lgp.refinement.program import ACTIVE_WINDOW, Program, build_program, candidates, skeleton_rows
 from lgp.refinement.trajectory import Trajectory
 from lgp.search.blame import action_violations

@@ -49,7 +49,7 @@ def _dense(sp: ca.Sparsity, nz: np.ndarray) -> np.ndarray:
 
 
 def test_jacobian_matches_central_differences(case) -> None:  # type: ignore[no-untyped-def]
-    world, prog, x = case
+    _, prog, x = case
     rows = prog.distances
     jac = _dense(rows.jacobian_sparsity, rows.jacobian(x))
     h, fd = 1e-6, np.zeros_like(jac)
