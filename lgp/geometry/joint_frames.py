@@ -2,9 +2,10 @@
 
 For configuration q, joint j's world placement is ``oMi[j] = (R, p)`` and coordinate k of q
 has the world-frame Jacobian column ``(v_k, ω_k)``: the velocity of the world origin and the
-angular velocity per unit q̇_k, ``[ω_k]× = ∂R_j/∂q_k R_jᵀ``, ``v_k = ∂p_j/∂q_k − ω_k × p_j``
-for the joint j that owns k (as Pinocchio's ``computeJointJacobians``, per coordinate of q
-rather than of velocity). A point w fixed to a joint moves by ``∂w/∂q_k = v_k + ω_k × w`` for
+angular velocity per unit q̇_k, from the motion subspace S of the joint j that owns k,
+``ω_k = R_j S_ω``, ``v_k = R_j S_v + p_j × ω_k`` (Pinocchio's ``computeJointJacobians``, per
+coordinate of q rather than of velocity: a continuous joint's (cos θ, sin θ) moves as the
+rotation by θ = atan2(s, c), ∂θ/∂q = (−s, c)/(c² + s²)). A point w fixed to a joint moves by ``∂w/∂q_k = v_k + ω_k × w`` for
 every coordinate k in that joint's support (the joints from the root to it, `support`); the
 other columns do not move it.
 
@@ -79,15 +80,25 @@ class JointFrames:
         return mask
 
     def _columns(self, q: ca.SX, poses: list) -> ca.SX:
-        """(6, nq) world Jacobian columns (v_k; ω_k), each from the joint owning k."""
+        """(6, nq) world Jacobian columns (v_k; ω_k), from each joint's motion subspace S
+        (joint frame, constant for the supported joints): ω = R S_ω, v = R S_v + p × ω."""
+        import pinocchio as pin
+
         cols = []
         for j in range(1, self.njoints):
+            joint = self.model.joints[j]
+            data = joint.createData()
+            joint.calc(data, pin.neutral(self.model))
+            motion = np.array(data.S, dtype=float).reshape(6)
             r, p = poses[j]
-            for k in range(int(self.model.idx_qs[j]), int(self.model.idx_qs[j] + self.model.nqs[j])):
-                w = ca.jacobian(r, q[k]).reshape((3, 3)) @ r.T
-                omega = ca.vertcat(w[2, 1], w[0, 2], w[1, 0])
-                v = ca.jacobian(p, q[k]) - ca.cross(omega, p)
-                cols.append(ca.vertcat(v, omega))
+            omega = r @ ca.DM(motion[3:])
+            column = ca.vertcat(r @ ca.DM(motion[:3]) + ca.cross(p, omega), omega)
+            iq = int(self.model.idx_qs[j])
+            if int(self.model.nqs[j]) == 2:  # continuous: q = (cos θ, sin θ), ∂θ/∂q = (−s, c) / (c² + s²)
+                c, s = q[iq], q[iq + 1]
+                cols += [-s / (c * c + s * s) * column, c / (c * c + s * s) * column]
+            else:
+                cols.append(column)
         return ca.horzcat(*cols) if cols else ca.SX(6, 0)
 
     def evaluate(self, q: np.ndarray) -> JointStates:

@@ -24,8 +24,8 @@ curvature kept: "linear distances"), for the weight ν = λ n on side b, −λ n
     ∂²(ν·w)/∂q_k ∂x_B = ν · (ω_k × R_A ∂u/∂x),
     ∂²(ν·w)/∂x_B²     = ∇²⟨V, B(x)⟩,  V = [vec(μ lᵀ); μ],  μ = R_Aᵀ ν.
 
-(Exact for 1-dof joints; for a continuous joint's (cos, sin) pair the second derivative of
-the angle is left out.)
+(Exact for 1-dof joints. A continuous joint's (cos θ, sin θ) pair moves as the rotation by
+θ = atan2(s, c), lgp.geometry.joint_frames, and the second derivative of θ is left out.)
 """
 
 from __future__ import annotations
