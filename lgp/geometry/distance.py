@@ -120,6 +120,24 @@ def _transform(r: np.ndarray, p: np.ndarray) -> coal.Transform3s:
     return coal.Transform3s(np.ascontiguousarray(r, dtype=float), np.asarray(p, dtype=float).reshape(3))
 
 
+class PairDistance:
+    """Signed distance of one pair of convex geometries at world poses ``(R, p)`` (numpy), its
+    coal solver, requests and result kept between calls."""
+
+    def __init__(self, geom_a: coal.CollisionGeometry, geom_b: coal.CollisionGeometry) -> None:
+        self.geoms = (geom_a, geom_b)  # keep the geometries alive for coal
+        self.solver = coal.ComputeDistance(geom_a, geom_b)
+        self.chain = request_chain(geom_a, geom_b)
+        self.result = coal.DistanceResult()
+
+    def __call__(self, pose_a: tuple[np.ndarray, np.ndarray], pose_b: tuple[np.ndarray, np.ndarray]) -> DistanceSample:
+        res = self.result
+        d = _coal_distance(self.solver, _transform(*pose_a), _transform(*pose_b), self.chain, res)
+        return DistanceSample(
+            float(d), np.array(res.getNearestPoint1()), np.array(res.getNearestPoint2()), np.array(res.normal)
+        )
+
+
 def signed_distance(
     geom_a: coal.CollisionGeometry,
     pose_a: tuple[np.ndarray, np.ndarray],
@@ -127,13 +145,7 @@ def signed_distance(
     pose_b: tuple[np.ndarray, np.ndarray],
 ) -> DistanceSample:
     """Signed distance between two convex geometries at world poses ``(R, p)`` (numpy)."""
-    res = coal.DistanceResult()
-    solver = coal.ComputeDistance(geom_a, geom_b)
-    chain = request_chain(geom_a, geom_b)
-    d = _coal_distance(solver, _transform(*pose_a), _transform(*pose_b), chain, res)
-    return DistanceSample(
-        float(d), np.array(res.getNearestPoint1()), np.array(res.getNearestPoint2()), np.array(res.normal)
-    )
+    return PairDistance(geom_a, geom_b)(pose_a, pose_b)
 
 
 def _rotations(columns: np.ndarray) -> np.ndarray:

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lgp.geometry.distance import signed_distance
+from lgp.geometry.distance import PairDistance
 from lgp.geometry.world import BodyRef, World
 from lgp.refinement.modes import Mode, Switch, hand_exclusions
 from lgp.refinement.pairs import Pair, mode_pairs
@@ -39,6 +39,7 @@ class Poser:
 
         self.pin, self.world = pin, world
         self.data = {n: (r.model.createData(), r.geometry.createData()) for n, r in world.robots.items()}
+        self.pair_distances: dict[tuple, PairDistance] = {}  # coal solvers of the pairs met, kept
 
     def update(self, q: np.ndarray) -> None:
         for name, robot in self.world.robots.items():
@@ -235,8 +236,10 @@ def _pose(world: World, poser: Poser, mode_holder: dict[str, str], rel: dict[str
 
 def _distance(world: World, poser: Poser, holder: dict[str, str], rel: dict[str, np.ndarray], p: Pair) -> float:
     ha, hb = _pose(world, poser, holder, rel, p.a), _pose(world, poser, holder, rel, p.b)
-    sample = signed_distance(world.shapes[p.a], (ha[:3, :3], ha[:3, 3]), world.shapes[p.b], (hb[:3, :3], hb[:3, 3]))
-    return float(sample.d)
+    key = (p.a, p.b)
+    if key not in poser.pair_distances:
+        poser.pair_distances[key] = PairDistance(world.shapes[p.a], world.shapes[p.b])
+    return poser.pair_distances[key]((ha[:3, :3], ha[:3, 3]), (hb[:3, :3], hb[:3, 3])).d
 
 
 def _name(world: World, ref: BodyRef) -> str:
