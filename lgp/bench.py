@@ -17,21 +17,23 @@ COLUMNS = ("first_s", "best_s", "total_s", "keyframes_s", "path_s", "certificate
            "cost", "skeletons", "keyframe_programs", "pruned")
 
 
-def bench_problem(path: str, repeat: int, seed: int, top_k: int, budget: float) -> dict[str, Any]:
-    """Medians over `repeat` solves by search (after one warm-up solve), and the peak memory."""
+def bench_problem(path: str, repeat: int, seed: int, top_k: int, budget: float, seeds: int = 1) -> dict[str, Any]:
+    """Medians over `repeat` solves by search for each of `seeds` seeds from `seed` (after one
+    warm-up solve), and the peak memory."""
     import lgp
 
     problem = lgp.load(path)
-    options = lgp.SolveOptions(seed=seed, top_k=top_k, budget_s=budget)
-    lgp.solve(problem, options)  # warm caches: robot loading, imports
+    lgp.solve(problem, lgp.SolveOptions(seed=seed, top_k=top_k, budget_s=budget))  # warm caches: robots, imports
     rows = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        result = lgp.solve(problem, options)
-        total = time.perf_counter() - t0
-        if result.best is None:
-            return {"problem": problem.name, "status": result.status, "reason": result.reason}
-        rows.append(_row(result, total))
+    for s in range(seed, seed + seeds):
+        options = lgp.SolveOptions(seed=s, top_k=top_k, budget_s=budget)
+        for _ in range(repeat):
+            t0 = time.perf_counter()
+            result = lgp.solve(problem, options)
+            total = time.perf_counter() - t0
+            if result.best is None:
+                return {"problem": problem.name, "status": result.status, "reason": f"seed {s}: {result.reason}"}
+            rows.append(_row(result, total))
     med = {k: statistics.median(r[k] for r in rows) for k in COLUMNS}
     peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     return {"problem": problem.name, "status": "solved", "peak_mb": peak_mb} | med
@@ -46,14 +48,16 @@ def _row(result, total: float) -> dict[str, float]:  # type: ignore[no-untyped-d
             "keyframe_programs": s["keyframe_programs"], "pruned": s["pruned"]}
 
 
-def run_bench(problems: list[str], repeat: int, seed: int, top_k: int = 1, budget: float = 60.0) -> int:
+def run_bench(problems: list[str], repeat: int, seed: int, top_k: int = 1, budget: float = 60.0,
+              seeds: int = 1) -> int:
+    runs = f"{repeat}" if seeds == 1 else f"{repeat} x seeds {seed}..{seed + seeds - 1}"
     print(f"{'problem':<20} {'first':>7} {'best':>7} {'keyframes':>9} {'path':>7} {'key+path':>8} {'iters':>8} "
           f"{'cost':>7} {'certify':>7} {'tried':>5} {'kf-progs':>8} {'pruned':>6} {'peak MB':>7}"
-          f"   (median of {repeat}; times in ms; top-k {top_k})")
+          f"   (median of {runs}; times in ms; top-k {top_k})")
     context = multiprocessing.get_context("spawn")
     for path in problems:
         with ProcessPoolExecutor(max_workers=1, mp_context=context) as pool:
-            r = pool.submit(bench_problem, path, repeat, seed, top_k, budget).result()
+            r = pool.submit(bench_problem, path, repeat, seed, top_k, budget, seeds).result()
         print(_line(r), flush=True)
     return 0
 

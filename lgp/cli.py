@@ -39,6 +39,8 @@ def _parser() -> argparse.ArgumentParser:
     m.add_argument("problems", nargs="+", help="problem folders")
     m.add_argument("--repeat", type=int, default=5)
     m.add_argument("--seed", type=int, default=0)
+    m.add_argument("--seeds", type=int, default=1,
+                   help="seeds from --seed, each solved --repeat times (IPOPT's iterations vary with the warm-start noise)")
     m.add_argument("--top-k", type=int, default=1, help="certified skeletons each search finds")
     m.add_argument("--budget", type=float, default=60.0, help="wall-time budget per solve [s]")
     return ap
@@ -56,7 +58,7 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "bench":
             from lgp.bench import run_bench
 
-            return run_bench(args.problems, args.repeat, args.seed, args.top_k, args.budget)
+            return run_bench(args.problems, args.repeat, args.seed, args.top_k, args.budget, args.seeds)
     except LgpError as e:
         print(f"lgp: error: {e}", file=sys.stderr)
         return 2

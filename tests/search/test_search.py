@@ -177,11 +177,11 @@ def test_bench_prints_the_search_figures(tmp_path: Path) -> None:
     import subprocess
     import sys
 
-    proc = subprocess.run([sys.executable, "-m", "lgp.cli", "bench", str(BLOCKED), "--repeat", "1"],
+    proc = subprocess.run([sys.executable, "-m", "lgp.cli", "bench", str(BLOCKED), "--repeat", "1", "--seeds", "2"],
                           capture_output=True, text=True, cwd=tmp_path, check=False, timeout=300)
     assert proc.returncode == 0, proc.stderr
     head, row = proc.stdout.splitlines()[:2]
-    for column in ("first", "best", "keyframes", "path", "tried", "kf-progs", "pruned", "peak MB"):
+    for column in ("first", "best", "keyframes", "path", "tried", "kf-progs", "pruned", "peak MB", "seeds 0..1"):
         assert column in head
     cells = row.split()
     assert cells[0] == "lab_blocked" and float(cells[1]) > 0 and float(cells[-1]) > 50  # ms, ..., MB
