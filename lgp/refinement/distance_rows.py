@@ -42,6 +42,13 @@ from lgp.geometry.world import World
 from lgp.refinement.layout import Layout
 
 
+def _add_grouped(out: np.ndarray, keys: np.ndarray, values: np.ndarray) -> None:
+    """out[k] += Σ values[keys == k] (as np.add.at, without its per-element cost)."""
+    order = np.argsort(keys, kind="stable")
+    unique, starts = np.unique(keys[order], return_index=True)
+    out[unique] += np.add.reduceat(values[order], starts, axis=0)
+
+
 @dataclass(frozen=True)
 class Placement:
     """Where a body is at check point `check`: on joint `joint` of `robot` (robot None: not on
@@ -164,6 +171,7 @@ class DistanceRows:
         self._last: tuple[np.ndarray, _State] | None = None
         self._jac: tuple[ca.Sparsity, np.ndarray, list] | None = None
         self._hess: tuple[ca.Sparsity, np.ndarray, list] | None = None
+        self._groups: dict[str, dict[tuple[int, int], int]] = {}  # per robot, its coupling blocks
 
     # ---- evaluation -------------------------------------------------------------------------
     def distances(self, x: np.ndarray) -> np.ndarray:
@@ -335,13 +343,13 @@ class DistanceRows:
         omega = jw.transpose(0, 2, 1)  # (rows, nq, 3)
         point = jv.transpose(0, 2, 1) + np.cross(omega, state.w[s][rows][:, None, :])
         nu_x_omega = np.cross(nu[rows][:, None, :], omega)
-        m = np.einsum("mia,mja->mij", nu_x_omega, point)
+        m = nu_x_omega @ point.transpose(0, 2, 1)
         upper = np.triu(m)
         h = upper + upper.transpose(0, 2, 1) - np.einsum("mii->mi", m)[:, :, None] * np.eye(m.shape[1])
         key = ("qq", r)
         if key not in blocks:
             blocks[key] = np.zeros((len(self.used[r]), m.shape[1], m.shape[1]))
-        np.add.at(blocks[key], side.local_check[r], h)
+        _add_grouped(blocks[key], side.local_check[r], h)
         on_robot = np.isin(side.moving_rows, rows)
         moving = side.moving_rows[on_robot]
         if moving.size and state.jac_offsets is not None:
@@ -349,12 +357,13 @@ class DistanceRows:
             jac = state.jac_offsets[side.offset[moving]].reshape(moving.size, 4, 3, -1)
             l1 = np.hstack([state.local[s][moving], np.ones((moving.size, 1))])
             du = np.einsum("mj,mjab->mab", l1, jac)
-            v = np.einsum("mij,mjb->mib", state.ra[s][moving], du)
-            coupling = np.einsum("mia,mab->mib", nu_x_omega[where], v)
+            coupling = nu_x_omega[where] @ (state.ra[s][moving] @ du)
+            groups = self._groups[r]
             key = ("qb", r)
             if key not in blocks:
-                blocks[key] = np.zeros((len(self.used[r]), self.offsets.size, m.shape[1], self.offsets.cols.size))
-            np.add.at(blocks[key], (side.local_check[r][where], side.offset[moving]), coupling)
+                blocks[key] = np.zeros((len(set(groups.values())), m.shape[1], self.offsets.cols.size))
+            g = np.array([groups[(int(u), int(k))] for u, k in zip(side.local_check[r][where], side.offset[moving])])
+            _add_grouped(blocks[key], g, coupling)
 
     def _curvature_pattern(self) -> tuple[ca.Sparsity, np.ndarray, list]:
         """Upper-triangle pattern of the curvature and the gathers that fill it."""
@@ -400,16 +409,15 @@ class DistanceRows:
             rows = side.robot_rows[r]
             for m in np.intersect1d(side.moving_rows, rows):
                 pairs.add((self.used[r][int(side.check[m])], int(side.offset[m])))
-        if not pairs:
-            return
+        self._groups[r] = {pair: g for g, pair in enumerate(sorted(pairs))}  # (check, offset) -> block
         sl, n_r, nq = self.world.q_slices[r], self.world.robots[r].nq, self.world.nq
-        nb, k_all = self.offsets.cols.size, self.offsets.size
-        for u, k in sorted(pairs):
+        nb = self.offsets.cols.size
+        for (u, k), g in self._groups[r].items():
             check = self._checks[r][u]
             cs = np.array(self.offsets.cols_of[k], dtype=int)
             a, b = np.meshgrid(np.arange(n_r), cs, indexing="ij")
             a, b = a.ravel(), b.ravel()
-            flat = ((u * k_all + k) * n_r + a) * nb + b
+            flat = (g * n_r + a) * nb + b
             for si, ci in self._shares(check):
                 rho = (check.index + si) * nq + sl.start + a
                 kappa = self.offsets.cols[b]
