@@ -180,12 +180,12 @@ class Candidates:
     margins: np.ndarray
     keys: list[tuple]
     offsets: Offsets
+    window: float = ACTIVE_WINDOW  # the widest `near` asked for [m]
     all_rows: DistanceRows | None = None
 
     def __post_init__(self) -> None:
-        if self.margins.size:
-            cap = float(self.margins.max()) + ACTIVE_WINDOW + 0.05  # farther pairs only need to be far
-            self.all_rows = self.rows(np.arange(self.margins.size), cap)
+        if self.margins.size:  # farther pairs only need to be known far: coal skips them
+            self.all_rows = self.rows(np.arange(self.margins.size), float(self.margins.max()) + self.window + 0.005)
 
     def rows(self, idx: np.ndarray, cap: float) -> DistanceRows:
         """The distance rows of candidates idx."""
@@ -194,19 +194,21 @@ class Candidates:
         return DistanceRows(self.world, self.layout, sides, geoms, self.offsets, cap)  # type: ignore[arg-type]
 
     def distances(self, x: np.ndarray) -> np.ndarray:
-        """Every candidate's distance [m] at x (capped beyond margin + ACTIVE_WINDOW + 5 cm)."""
+        """Every candidate's distance [m] at x (capped beyond the largest margin + window + 5 mm)."""
         if self.all_rows is None:
             return np.zeros(0)
         return self.all_rows.distances(np.asarray(x, dtype=float).ravel())
 
     def near(self, x: np.ndarray, window: float) -> np.ndarray:
-        """Rows within `window` [m] of their margin at x."""
-        return self.distances(x) < self.margins + window
+        """Rows within `window` [m] (at most `self.window`) of their margin at x."""
+        return self.distances(x) < self.margins + min(window, self.window)
 
 
-def candidates(world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None]) -> Candidates:
-    """All distance rows of a skeleton's program."""
-    return _collisions(_Builder(world, layout, modes, switches))
+def candidates(world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None],
+               window: float = ACTIVE_WINDOW) -> Candidates:
+    """All distance rows of a skeleton's program, evaluated exactly up to `window` [m] beyond
+    their margins."""
+    return _collisions(_Builder(world, layout, modes, switches), window)
 
 
 def skeleton_rows(world: World, modes: list[Mode], switches: list[Switch | None]) -> NamedRows:
@@ -283,7 +285,7 @@ def _active_pairs(b: _Builder, c: CheckPoint, cache: dict[int, list[Pair]]) -> d
     return active
 
 
-def _collisions(b: _Builder) -> Candidates:
+def _collisions(b: _Builder, window: float) -> Candidates:
     """Placements of both bodies of every pair at every check point where it must keep apart,
     with their margins. Pairs no decision variable can move are left out (the start check
     covers them)."""
@@ -307,7 +309,7 @@ def _collisions(b: _Builder) -> Candidates:
             margins.append(m)
             keys.append((ra, rb, c))
     return Candidates(b.world, b.layout, (side_a, side_b), (geoms_a, geoms_b), np.array(margins, dtype=float),
-                      keys, Offsets(b.x, b.offsets))
+                      keys, Offsets(b.x, b.offsets), window)
 
 
 def _stack_rows(b: _Builder) -> tuple[Any, np.ndarray, np.ndarray, list[Block], list[str]]:

@@ -168,7 +168,7 @@ def _solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list
     a row left out ends up violated, add the rows near the solution and solve again from it
     (at most three rounds). IPOPT stops at the deadline."""
     active = None
-    cands = candidates(world, layout, modes, switches)
+    cands = candidates(world, layout, modes, switches, window)
     named = named if named is not None else skeleton_rows(world, modes, switches)
     for _ in range(3):
         if active is None:
