@@ -130,6 +130,10 @@ class PairDistance:
         self.chain = request_chain(geom_a, geom_b)
         self.result = coal.DistanceResult()
 
+    def distance(self, pose_a: tuple[np.ndarray, np.ndarray], pose_b: tuple[np.ndarray, np.ndarray]) -> float:
+        """The signed distance [m] alone."""
+        return float(_coal_distance(self.solver, _transform(*pose_a), _transform(*pose_b), self.chain, self.result))
+
     def __call__(self, pose_a: tuple[np.ndarray, np.ndarray], pose_b: tuple[np.ndarray, np.ndarray]) -> DistanceSample:
         res = self.result
         d = _coal_distance(self.solver, _transform(*pose_a), _transform(*pose_b), self.chain, res)

@@ -239,7 +239,7 @@ def _distance(world: World, poser: Poser, holder: dict[str, str], rel: dict[str,
     key = (p.a, p.b)
     if key not in poser.pair_distances:
         poser.pair_distances[key] = PairDistance(world.shapes[p.a], world.shapes[p.b])
-    return poser.pair_distances[key]((ha[:3, :3], ha[:3, 3]), (hb[:3, :3], hb[:3, 3])).d
+    return poser.pair_distances[key].distance((ha[:3, :3], ha[:3, 3]), (hb[:3, :3], hb[:3, 3]))
 
 
 def _name(world: World, ref: BodyRef) -> str:
