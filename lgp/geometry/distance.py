@@ -135,11 +135,9 @@ class PairDistance:
         return float(_coal_distance(self.solver, _transform(*pose_a), _transform(*pose_b), self.chain, self.result))
 
     def __call__(self, pose_a: tuple[np.ndarray, np.ndarray], pose_b: tuple[np.ndarray, np.ndarray]) -> DistanceSample:
-        res = self.result
-        d = _coal_distance(self.solver, _transform(*pose_a), _transform(*pose_b), self.chain, res)
-        return DistanceSample(
-            float(d), np.array(res.getNearestPoint1()), np.array(res.getNearestPoint2()), np.array(res.normal)
-        )
+        """The signed distance with its witness points and normal."""
+        d, res = self.distance(pose_a, pose_b), self.result
+        return DistanceSample(d, np.array(res.getNearestPoint1()), np.array(res.getNearestPoint2()), np.array(res.normal))
 
 
 def signed_distance(

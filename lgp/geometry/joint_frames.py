@@ -64,9 +64,10 @@ class JointFrames:
         self.nq = int(self.model.nq)
         self.support = self._support_masks()
         q = ca.SX.sym("q", self.nq)
-        poses = [kinematics.joint_pose(q, j) for j in range(self.njoints)]  # type: ignore[attr-defined]
+        poses = kinematics.joint_poses(q)  # type: ignore[attr-defined]
         table = ca.horzcat(*[pose_column(p) for p in poses])
-        self._one = ca.Function("joint_frames", [q], [ca.densify(table), ca.densify(self._columns(q, poses))])
+        columns = self._columns(q, poses, kinematics)
+        self._one = ca.Function("joint_frames", [q], [ca.densify(table), ca.densify(columns)])
         self._mapped: dict[int, NumericFunction] = {}
 
     def _support_masks(self) -> np.ndarray:
@@ -79,17 +80,12 @@ class JointFrames:
                     mask[j, m.idx_qs[a]:m.idx_qs[a] + m.nqs[a]] = True
         return mask
 
-    def _columns(self, q: ca.SX, poses: list) -> ca.SX:
+    def _columns(self, q: ca.SX, poses: list, kinematics: object) -> ca.SX:
         """(6, nq) world Jacobian columns (v_k; ω_k), from each joint's motion subspace S
         (joint frame, constant for the supported joints): ω = R S_ω, v = R S_v + p × ω."""
-        import pinocchio as pin
-
         cols = []
         for j in range(1, self.njoints):
-            joint = self.model.joints[j]
-            data = joint.createData()
-            joint.calc(data, pin.neutral(self.model))
-            motion = np.array(data.S, dtype=float).reshape(6)
+            motion = kinematics.motion_subspace(j)  # type: ignore[attr-defined]
             r, p = poses[j]
             omega = r @ ca.DM(motion[3:])
             column = ca.vertcat(r @ ca.DM(motion[:3]) + ca.cross(p, omega), omega)

@@ -111,16 +111,18 @@ class Kinematics:
             raise LgpError(f"Kinematics: model '{self.model.name}' has no frame '{frame}'")
         return int(self.model.getFrameId(frame))
 
-    def _axis(self, j: int) -> np.ndarray:
-        """Axis of an unaligned joint (joint frame), read from its constant motion subspace S.
-
-        ``S = [v; ω]`` is ``[axis; 0]`` (prismatic) or ``[0; axis]`` (revolute).  The binding
-        of RevoluteUnboundedUnaligned has no ``.axis``, so S is used for every kind.
-        """
+    def motion_subspace(self, j: int) -> np.ndarray:
+        """Joint j's motion subspace ``S = [v; ω]`` (6,), joint frame: ``[axis; 0]`` (prismatic)
+        or ``[0; axis]`` (revolute, continuous); constant for the supported joints."""
         joint = self.model.joints[j]
         data = joint.createData()
         joint.calc(data, pin.neutral(self.model))
-        motion = np.array(data.S, dtype=float).reshape(6)
+        return np.array(data.S, dtype=float).reshape(6)
+
+    def _axis(self, j: int) -> np.ndarray:
+        """Axis of an unaligned joint (joint frame), read from its motion subspace (the binding
+        of RevoluteUnboundedUnaligned has no ``.axis``, so S is used for every kind)."""
+        motion = self.motion_subspace(j)
         return motion[:3] if self._kinds[j] == _PRISMATIC_UNALIGNED else motion[3:]
 
     def joint_motion(self, q: Any, j: int) -> Pose:
@@ -148,6 +150,11 @@ class Kinematics:
         if q.shape != (self.nq, 1):
             raise LgpError(f"Kinematics: q has shape {q.shape}, expected ({self.nq}, 1)")
         return q
+
+    def joint_poses(self, q: Any) -> list[Pose]:
+        """World poses ``oMi`` of every joint (0 = the universe), the chain computed once."""
+        poses = self._joint_poses(self._check_q(q), list(range(self.model.njoints)))
+        return [poses[j] for j in range(self.model.njoints)]
 
     def _joint_poses(self, q: Any, joints: Sequence[int]) -> dict[int, Pose]:
         """World poses of the given joints and their ancestors, each computed once."""

@@ -11,6 +11,7 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
+from lgp.geometry.joint_frames import NumericFunction
 from lgp.refinement.callbacks import VectorFunction
 
 
@@ -52,8 +53,6 @@ class NamedRows:
         """z -> c as a callback with the Jacobian built once (an MX graph calling the SX
         function directly would have nlpsol derive its Jacobian anew for every program)."""
         if self._callback is None:
-            from lgp.geometry.joint_frames import NumericFunction
-
             z = ca.SX.sym("z", self.cols.size)
             jac = ca.jacobian(self.rows(z), z)
             values, jacobian = NumericFunction(self.rows), NumericFunction(ca.Function("named_rows_jacobian", [z], [jac]))

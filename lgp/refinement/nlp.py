@@ -101,7 +101,9 @@ def cost_hessian(program: Program) -> ca.DM:
     for i in range(n):
         for j in range(nq):
             k = i * nq + j
-            rows.append(k), cols.append(k), vals.append(2.0 if i in (0, n - 1) else 4.0)
+            rows.append(k)
+            cols.append(k)
+            vals.append(2.0 if i in (0, n - 1) else 4.0)
             if i + 1 < n:
                 rows += [k, k + nq]
                 cols += [k + nq, k]

@@ -90,8 +90,8 @@ def skeleton_rng(skeleton: Skeleton, seed: int, attempt: int = 0) -> np.random.G
 def keyframe_bound(problem: Problem, skeleton: Skeleton, options: SolveOptions,
                    q0: np.ndarray | None = None, deadline: float | None = None) -> KeyframeBound:
     """Solve the keyframe program, warm-started from q0 (T+1, nq) or the start pose. IPOPT's
-    "infeasible" is a local verdict: a program that fails is solved again from other noise
-    (`options.keyframe_attempts` in all) before it counts as infeasible."""
+    "infeasible" is a local verdict: a program that fails is solved again from larger noise
+    (RETRY_NOISE; `options.keyframe_attempts` in all) before it counts as infeasible."""
     t0 = time.perf_counter()
     world = problem.world
     switches, modes = problem.modes(skeleton)
