@@ -18,8 +18,9 @@ def solve_one(path: str, budget: float, seed: int) -> dict[str, Any]:
     t0 = time.perf_counter()
     try:
         problem = lgp.load(path)
-        result = lgp.solve(problem, lgp.SolveOptions(budget_s=budget, seed=seed))
-        data = result_dict(problem, result)
+        options = lgp.SolveOptions(budget_s=budget, seed=seed)
+        result = lgp.solve(problem, options)
+        data = result_dict(problem, result, options)
     except lgp.LgpError as e:
         data = {"problem": Path(path).name, "status": "error", "reason": str(e), "certified": False}
     except Exception as e:  # noqa: BLE001 — one broken problem must not end the batch

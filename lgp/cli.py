@@ -1,4 +1,5 @@
-"""`lgp solve` and `lgp batch`. Exit codes: 0 solved and certified, 1 no solution, 2 bad input."""
+"""`lgp solve`, `lgp verify`, `lgp batch`, `lgp bench`. Exit codes: 0 solved (verify: certified),
+1 no solution (verify: not certified), 2 bad input."""
 
 from __future__ import annotations
 
@@ -29,6 +30,9 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--max-open", type=int, default=100_000, help="cap on open search nodes (bounds memory)")
     s.add_argument("--prefix-bounds", choices=("on-failure", "every-node"), default="on-failure",
                    help="solve prefix keyframe programs when a skeleton fails (default) or at every node")
+    v = sub.add_parser("verify", help="re-certify a result JSON, whoever wrote it (exit 0 certified, 1 not, 2 bad input)")
+    v.add_argument("problem", help="problem folder or problem.pddl the result solves")
+    v.add_argument("result", help="result JSON (lgp solve --json)")
     b = sub.add_parser("batch", help="solve many problems, one JSON line each")
     b.add_argument("problems", nargs="+", help="problem folders")
     b.add_argument("--jobs", type=int, default=1, help="problems solved in parallel")
@@ -51,6 +55,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.command == "solve":
             return _solve(args)
+        if args.command == "verify":
+            return _verify(args)
         if args.command == "batch":
             from lgp.batch import run_batch
 
@@ -92,8 +98,26 @@ def _solve(args: argparse.Namespace) -> int:
         print_result(problem, result)
     except BrokenPipeError:  # `lgp solve | head`: still write the outputs and keep the exit code true
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
-    _write_outputs(args, problem, result)
+    _write_outputs(args, problem, result, options)
     return 0 if result.status == "solved" else 1
+
+
+def _verify(args: argparse.Namespace) -> int:
+    """Certify a result file against its problem: print every check, the first failing one first."""
+    import lgp
+    from lgp.io.result_read import read_result, result_skeleton, result_trajectory
+    from lgp.verify.certificate import certify
+
+    problem = lgp.load(args.problem)
+    data = read_result(args.result)
+    skeleton = result_skeleton(problem, data, args.result)
+    traj = result_trajectory(problem, skeleton, data, args.result)
+    switches, _ = problem.modes(skeleton)
+    cert = certify(problem.world, problem.refinement, traj, list(skeleton.states), switches, problem.tolerances)
+    for c in cert.failures() + [c for c in cert.checks if c.ok]:
+        print(f"{'ok  ' if c.ok else 'FAIL'} {c.name}: {c.detail}")
+    print("certified" if cert.ok else f"not certified: {cert.failures()[0].name}: {cert.failures()[0].detail}")
+    return 0 if cert.ok else 1
 
 
 def _check_writable(path: str | None) -> None:
@@ -105,10 +129,10 @@ def _check_writable(path: str | None) -> None:
         raise LgpError(f"{path}: cannot write: folder {folder} does not exist")
 
 
-def _write_outputs(args: argparse.Namespace, problem, result) -> None:  # type: ignore[no-untyped-def]
+def _write_outputs(args: argparse.Namespace, problem, result, options) -> None:  # type: ignore[no-untyped-def]
     from lgp.io.result_json import result_dict, write_result
 
-    data = result_dict(problem, result)
+    data = result_dict(problem, result, options)
     if args.json:
         write_result(args.json, data)
     if args.html and result.best is not None:

@@ -16,8 +16,9 @@ import numpy as np
 
 from lgp.errors import InputError
 from lgp.logic.skeletons import Skeleton
+from lgp.modes.modes import fluent_roles
+from lgp.modes.trajectory import Trajectory
 from lgp.problem import Problem
-from lgp.refinement.trajectory import Trajectory
 from lgp.search.anytime import SearchOutcome, tree_search
 from lgp.search.options import SolveOptions
 from lgp.search.stages import Solution, decode, failed_keyframes, keyframe_bound, path_solution
@@ -33,9 +34,23 @@ def check_start(problem: Problem) -> None:
     world = problem.world
     frames = {b.name: b.pose[None] for b in world.scene.objects}
     traj = Trajectory(np.zeros(1), world.q_start()[None], frames, [0], modes)
-    problems = start_problems(world, problem.refinement, traj, problem.task.init, switches)
+    problems = start_problems(world, problem.refinement, traj, problem.task.init, switches, problem.tolerances)
     if problems:
         raise InputError(problem.scene.path, "; ".join(problems), problem.line_of(problems[0]))
+
+
+def floating_goal(problem: Problem) -> str:
+    """Why the goal cannot hold geometrically because a support it names floats ('' if none does):
+    a region with no body's top face under it, or a height its body's top face does not have."""
+    from lgp.verify.supports import declared, floating
+
+    for atom in sorted(problem.task.goal.pos, key=str):
+        role = fluent_roles(problem.refinement, atom)
+        decl = declared(problem.scene, role.get("support", "")) if role.get("meaning") == "on" else None
+        why = floating(problem.scene, decl, problem.tolerances) if decl is not None else None
+        if why:
+            return f"the goal {atom} can never hold: {why}"
+    return ""
 
 
 def refine(problem: Problem, skeleton: Skeleton, options: SolveOptions | None = None) -> Solution:
@@ -73,6 +88,9 @@ def solve(problem: Problem, options: SolveOptions | None = None, skeleton: Skele
     options = options or SolveOptions()
     t0 = time.perf_counter()
     check_start(problem)
+    floats = floating_goal(problem)
+    if floats:
+        return Result(problem.name, "infeasible", floats, None, [], {"total_s": time.perf_counter() - t0})
     if skeleton is None and not problem.goal_reachable():
         return Result(problem.name, "unreachable", "the goal is symbolically unreachable from the initial state",
                       None, [], {"total_s": time.perf_counter() - t0})

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from lgp.geometry.robot import Robot, RobotError, load_robot
-from lgp.geometry.scene import Body, Scene
+from lgp.geometry.scene import Body, Scene, Support
 
 BodyRef = tuple  # ("link", robot, index) | ("object", name) | ("obstacle", name)
 
@@ -50,12 +50,15 @@ class World:
         return {("link", robot, i) for i in self.robots[robot].gripper_geoms}
 
     def body_of_support(self, support: str | None) -> BodyRef | None:
-        """The collision body a support is part of (None for a flat region or no support)."""
+        """The collision body a support is part of: its declared body, the obstacle whose top
+        face carries a world region (None if none does, or no support)."""
         if support is None:
             return None
         for s in self.scene.supports:
+            if s.name == support and s.body:
+                return self.ref(s.body)
             if s.name == support:
-                return self.ref(s.body) if s.body else None
+                return _carrier(self.scene, s)
         return self.ref(support)
 
     def ref(self, name: str) -> BodyRef:
@@ -67,6 +70,17 @@ class World:
     def self_pairs(self, robot: str) -> list[tuple[BodyRef, BodyRef]]:
         geom = self.robots[robot].geometry
         return [(("link", robot, cp.first), ("link", robot, cp.second)) for cp in geom.collisionPairs]
+
+
+def _carrier(scene: Scene, support: Support, tol: float = 1e-3) -> BodyRef | None:
+    """The upright obstacle whose top face lies at a world region's height under its centre."""
+    x0, y0, x1, y1 = support.region or (0.0, 0.0, 0.0, 0.0)
+    for b in scene.obstacles:
+        local = np.linalg.inv(b.pose) @ np.array([(x0 + x1) / 2, (y0 + y1) / 2, support.height, 1.0])
+        half = np.abs(b.footprint()[0])
+        if b.pose[2, 2] > 0.999 and abs(local[2] - b.half_height()) <= tol and (np.abs(local[:2]) <= half).all():
+            return ("obstacle", b.name)
+    return None
 
 
 def _load(spec):  # type: ignore[no-untyped-def]

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from lgp.geometry.scene import Scene
 from lgp.logic.strips import Task
+from lgp.modes.declaration import Refinement
 from lgp.problem.yaml_file import YamlDoc
-from lgp.refinement.declaration import Refinement
 
 SECTIONS = {"robot": "robots", "object": "objects", "support": "supports, objects or obstacles"}
 

@@ -14,8 +14,9 @@ from lgp.errors import InputError
 from lgp.geometry.scene import Scene
 from lgp.geometry.world import World
 from lgp.logic.strips import Task
-from lgp.refinement.declaration import Refinement
-from lgp.refinement.modes import Mode, Switch, ground_switch, initial_mode, mode_sequence
+from lgp.modes.declaration import Refinement
+from lgp.modes.modes import Mode, Switch, ground_switch, initial_mode, mode_sequence
+from lgp.modes.tolerances import Tolerances
 
 
 @dataclass
@@ -51,6 +52,11 @@ class Problem:
             return build_world(self.scene)
         except RobotError as e:
             raise InputError(self.files.get("scene", self.path), str(e), self.robot_lines.get(e.robot or "")) from None
+
+    @cached_property
+    def tolerances(self) -> Tolerances:
+        """Every tolerance of this problem: the scene's margin, the declaration's stack tolerance."""
+        return Tolerances(margin=self.scene.options.margin, stack=self.refinement.stack_tolerance)
 
     def goal_reachable(self) -> bool:
         from lgp.logic.skeletons import goal_reachable

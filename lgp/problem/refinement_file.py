@@ -5,8 +5,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from lgp.problem.yaml_file import YamlDoc
-from lgp.refinement.declaration import (
+from lgp.modes.declaration import (
+    APPROACH,
     GRASP_KINDS,
     MEANINGS,
     PLACEMENT_KINDS,
@@ -15,6 +15,7 @@ from lgp.refinement.declaration import (
     Refinement,
     SwitchDecl,
 )
+from lgp.problem.yaml_file import YamlDoc
 
 ROLE_KEYS = ("robot", "to", "object", "support")
 #: every key a switch entry may have
@@ -38,8 +39,27 @@ def read_refinement(path: str | Path, params: dict[str, tuple[str, ...]],
         raise doc.error("'actions' and 'fluents' must be mappings")
     switches = {str(n): _switch(doc, str(n), e, params) for n, e in actions.items()}
     decls = {str(p): _fluent(doc, str(p), e, arity) for p, e in fluents.items()}
-    tol = doc.data.get("stack_tolerance", 0.005)
-    return Refinement(switches, decls, float(tol))
+    tol = _length(doc, doc.data.get("stack_tolerance", 0.005), "stack_tolerance")
+    return Refinement(switches, decls, tol, _approach(doc))
+
+
+def _length(doc: YamlDoc, value: Any, *keys: str) -> float:
+    """A finite, non-negative length [m]."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 <= float(value) < float("inf"):
+        raise doc.error("expected a finite length >= 0 [m]", *keys)
+    return float(value)
+
+
+def _approach(doc: YamlDoc) -> tuple[tuple[str, float], ...]:
+    """Pre-grasp / post-release distances per grasp kind: the defaults, overridden by `approach`."""
+    given = doc.data.get("approach") or {}
+    if not isinstance(given, dict):
+        raise doc.error(f"expected a mapping of grasp kind to distance [m] ({', '.join(GRASP_KINDS)})", "approach")
+    out = dict(APPROACH)
+    for kind, value in given.items():
+        _one_of(doc, kind, GRASP_KINDS, "approach")
+        out[str(kind)] = _length(doc, value, "approach", str(kind))
+    return tuple(out.items())
 
 
 def _switch(doc: YamlDoc, name: str, entry: Any, params: dict[str, tuple[str, ...]]) -> SwitchDecl:

@@ -90,7 +90,8 @@ def _fit_rows(cat: Any, any_entry: Any, sx: float, sy: float, max_open: float) -
     """A row nothing can change that fails when the object is wider than the hand opens."""
     if min(sx, sy) <= max_open:
         return []
-    return [("fingers_fit", cat(min(sx, sy) + 0.0 * any_entry), np.zeros(1), np.array([max_open]))]
+    what = f"fingers_fit (the object is {min(sx, sy) * 1e3:.0f} mm wide, the gripper opens {max_open * 1e3:.0f} mm)"
+    return [(what, cat(min(sx, sy) + 0.0 * any_entry), np.zeros(1), np.array([max_open]))]
 
 
 def _finger_rows(cat: Any, yx: Any, yy: Any, sx: float, sy: float, max_open: float) -> Rows:
@@ -124,18 +125,17 @@ def grasp_rows(name: str, kind: str, gripper: Pose, obj: Body, obj_pose: Pose, h
     return [(f"{name}.{n}", v, lo, hi) for n, v, lo, hi in grasp_residuals(kind, r_rel, p_rel, obj, hand)]
 
 
-def placement_rows(name: str, kind: str, obj: Body, obj_pose: Pose, frame: Pose, surf: Surface,
-                   stack_tol: float) -> Rows:
+def placement_rows(name: str, kind: str, obj: Body, obj_pose: Pose, frame: Pose, surf: Surface) -> Rows:
     """Object resting on a surface given in `frame`: bottom face on it, upright, footprint inside
-    the region (`region`) or centre within `stack_tol` of the frame's origin, horizontally
-    (`stack`: the squared distance ≤ stack_tol²)."""
+    the region (`region`) or centre on the axis of the body below (`stack`: the program aims
+    at the centre, exactly; the stack tolerance is only the certificate's limit)."""
     r_l, p_l = compose((frame[0].T, -(frame[0].T @ frame[1])), obj_pose)
     rows: Rows = [
         (f"{name}.on_surface", p_l[2] - obj.half_height() - surf.height, np.zeros(1), np.zeros(1)),
         (f"{name}.upright", ca.vertcat(r_l[0, 2], r_l[1, 2], r_l[2, 2]), np.array([0, 0, 0.5]), np.array([0, 0, np.inf])),
     ]
-    if kind == "stack":  # centre within stack_tol of the lower box's axis: a disc, not a square
-        return rows + [(f"{name}.centred", ca.sumsqr(p_l[:2]), np.array([-np.inf]), np.array([stack_tol**2]))]
+    if kind == "stack":  # towers stand centred, not leaning to the edge of the tolerance
+        return rows + [(f"{name}.centred", p_l[:2], np.zeros(2), np.zeros(2))]
     corners = [r_l[:2, :2] @ ca.DM(c) + p_l[:2] for c in obj.footprint()]
     lo, hi = np.array(surf.region[:2]), np.array(surf.region[2:])
     rows.append((f"{name}.inside", ca.vertcat(*corners), np.tile(lo, 4), np.tile(hi, 4)))

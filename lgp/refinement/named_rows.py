@@ -35,6 +35,7 @@ class NamedRows:
     ubg: np.ndarray
     blocks: list[Block]
     infeasible: list[str]
+    direct: bool = False  # cols index a path program's x, not the keyframe values
     _hessian: ca.Function | None = field(default=None, repr=False)
     _callback: Any = field(default=None, repr=False)
 
@@ -62,13 +63,15 @@ class NamedRows:
 
     def x_cols(self, steps: int, nq: int) -> np.ndarray:
         """Indices in x of z, in a program with `steps` path steps per action."""
+        if self.direct:
+            return self.cols
         return (self.cols // nq) * steps * nq + self.cols % nq
 
 
 def named_rows(x: ca.MX, rows: Any, lbg: np.ndarray, ubg: np.ndarray, blocks: list[Block],
-               infeasible: list[str]) -> NamedRows:
+               infeasible: list[str], direct: bool = False) -> NamedRows:
     """NamedRows of the MX rows of the keyframe values x (size (T+1)·nq), made SX on the
-    variables they depend on."""
+    variables they depend on; `direct`: x is a path program's own x (cols index it)."""
     xs = ca.SX.sym("x", x.shape[0])
     c = ca.Function("rows", [x], [rows]).expand()(xs)
     cols = np.unique(np.array(ca.jacobian_sparsity(c, xs).get_triplet()[1], dtype=int))
@@ -77,5 +80,5 @@ def named_rows(x: ca.MX, rows: Any, lbg: np.ndarray, ubg: np.ndarray, blocks: li
     for k, col in enumerate(cols.tolist()):
         full[col] = z[k]
     c_z = ca.Function("rows", [xs], [c])(full)
-    return NamedRows(ca.Function("named_rows", [z], [c_z]), cols, lbg, ubg, blocks, infeasible)
+    return NamedRows(ca.Function("named_rows", [z], [c_z]), cols, lbg, ubg, blocks, infeasible, direct=direct)
 

@@ -87,7 +87,7 @@ def solve_program(program: Program, options: NlpOptions = NlpOptions()) -> NlpRe
 def nlp_problem(program: Program) -> dict[str, ca.MX]:
     """{x, f, g} with g = (named rows, distances(x) − margins), in the program's row order."""
     x = program.x
-    g = program.named.function()(x[program.named_cols.tolist()])  # type: ignore[union-attr]
+    g = ca.vertcat(*[part.function()(x[cols]) for part, cols in program.row_parts()])
     if program.distances is not None:
         g = ca.vertcat(g, program.keep[0](x) - ca.DM(program.margins))
     return {"x": x, "f": ca.Function("cost", [x], [program.f]).expand()(x), "g": g}
@@ -144,13 +144,14 @@ def hessian_of_lagrangian(program: Program, pose_curvature: bool = True) -> ca.F
     two bodies (d ≈ d₀ + ∂d/∂P ΔP, the envelope theorem's gradient) but the curvature of the
     poses in q kept (`pose_curvature`, lgp.refinement.distance_rows), or left out. The named
     rows' Hessian is the skeleton's (lgp.refinement.named_rows), built once for all layouts."""
-    x, named, nx = program.x, program.named, program.x.shape[0]
-    n, cols = named.size, program.named_cols.tolist()  # type: ignore[union-attr]
+    x, nx, n = program.x, program.x.shape[0], 0
     lam_f, lam_g = ca.MX.sym("lam_f"), ca.MX.sym("lam_g", program.g.shape[0])
     h = lam_f * ca.triu(cost_hessian(program))
-    if n:
-        pick = ca.DM(ca.Sparsity.triplet(nx, len(cols), cols, list(range(len(cols)))), 1.0)
-        h += ca.triu(ca.mtimes([pick, named.hessian()(x[cols], lam_g[:n]), pick.T]))
+    for part, cols in program.row_parts():
+        if part.size:
+            pick = ca.DM(ca.Sparsity.triplet(nx, len(cols), cols, list(range(len(cols)))), 1.0)
+            h += ca.triu(ca.mtimes([pick, part.hessian()(x[cols], lam_g[n:n + part.size]), pick.T]))
+        n += part.size
     if program.distances is not None and pose_curvature:
         rows = program.distances
         curvature = MatrixFunction("distance_curvature", (rows.nx, rows.size), rows.curvature, rows.curvature_sparsity)

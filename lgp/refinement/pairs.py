@@ -1,8 +1,9 @@
 """Which bodies must keep apart in a mode, and by how much [m].
 
-Rules (shared by the trajectory program and the certificate):
-- robot links keep `margin` from obstacles, objects, and other robots; a hand may touch the
-  object it approaches, holds, or has just released (`hand_excl`);
+Rules of the trajectory program (the certificate has its own, lgp.verify):
+- robot links keep `margin` from obstacles, objects, and other robots; a hand is not
+  constrained against the object it holds (`held`), and keeps only a contact clearance from
+  the object it approaches or has just released (`near`, lgp.refinement.contacts);
 - self-collision pairs of a robot (SRDF) keep 0;
 - an object never collides with what it rests on; it keeps `margin` from obstacles while
   held, but only 0 from bodies that serve as supports (it must come down onto them);
@@ -14,35 +15,51 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from lgp.geometry.world import BodyRef, World
-from lgp.refinement.modes import Mode
+from lgp.modes.modes import Mode, Switch
+from lgp.refinement.contacts import hand_free, hand_near
 
 
 @dataclass(frozen=True)
 class Pair:
-    """Bodies `a` and `b` must keep signed distance ≥ `margin`; `moving` if either can move."""
+    """Bodies `a` and `b` must keep signed distance ≥ `margin`; `moving` if either can move;
+    `slides`: a held object against a support body, which it may touch anywhere (it comes down
+    onto it, or slides on it in a planar world), so no contact clearance is kept between keyframes."""
 
     a: BodyRef
     b: BodyRef
     margin: float
     moving: bool
+    slides: bool = False
 
 
-def mode_pairs(world: World, mode: Mode, hand_excl: set[tuple[str, str]], margin: float) -> list[Pair]:
-    """Every pair that must keep apart in `mode`, in a deterministic order."""
-    pairs = _robot_pairs(world, hand_excl, margin)
+def segment_pairs(world: World, switches: list[Switch | None], modes: list[Mode], segment: int,
+                  margin: float, ahead: bool = False, behind: bool = False) -> list[Pair]:
+    """Every pair that must keep apart in segment j = `segment` (mode m_j), in a deterministic
+    order, on its last step (`ahead`) or its first (`behind`) or elsewhere (lgp.refinement.contacts)."""
+    return mode_pairs(world, modes[segment], hand_free(switches, modes, segment), margin,
+                      hand_near(switches, modes, segment, ahead, behind))
+
+
+def mode_pairs(world: World, mode: Mode, held: set[tuple[str, str]], margin: float,
+               near: set[tuple[str, str]] = frozenset()) -> list[Pair]:  # type: ignore[assignment]
+    """Every pair that must keep apart in `mode`, in a deterministic order; hands holding an
+    object (`held`) are free against it, hands near one (`near`) keep margin 0 from it."""
+    pairs = _robot_pairs(world, held, near, margin)
     pairs += _object_pairs(world, mode, margin)
     return pairs
 
 
-def _robot_pairs(world: World, hand_excl: set[tuple[str, str]], margin: float) -> list[Pair]:
+def _robot_pairs(world: World, held: set[tuple[str, str]], near: set[tuple[str, str]], margin: float) -> list[Pair]:
     pairs: list[Pair] = []
     names = list(world.robots)
     for r in names:
         hand = world.hand(r)
         for link in world.links(r):
             pairs += [Pair(link, ("obstacle", o.name), margin, True) for o in world.scene.obstacles]
-            pairs += [Pair(link, ("object", b.name), margin, True) for b in world.scene.objects
-                      if not (link in hand and (r, b.name) in hand_excl)]
+            for b in world.scene.objects:
+                if link in hand and (r, b.name) in held:
+                    continue
+                pairs.append(Pair(link, ("object", b.name), 0.0 if link in hand and (r, b.name) in near else margin, True))
         pairs += [Pair(a, b, 0.0, True) for a, b in world.self_pairs(r)]
         for r2 in names[names.index(r) + 1:]:
             pairs += [Pair(a, b, margin, True) for a in world.links(r) for b in world.links(r2)]
@@ -59,7 +76,8 @@ def _object_pairs(world: World, mode: Mode, margin: float) -> list[Pair]:
             ref = ("obstacle", o.name)
             if ref != under:
                 held_margin = 0.0 if ref in supports else margin
-                pairs.append(Pair(("object", b), ref, held_margin if mode.is_held(b) else 0.0, mode.is_held(b)))
+                pairs.append(Pair(("object", b), ref, held_margin if mode.is_held(b) else 0.0, mode.is_held(b),
+                                  ref in supports))
         for c in objects[i + 1:]:
             if _rests_on(world, mode, b, c) or _rests_on(world, mode, c, b):
                 continue

@@ -22,13 +22,16 @@ import numpy as np
 
 from lgp.geometry.pose import compose, pose_column, pose_from_column
 from lgp.geometry.world import World
+from lgp.modes.declaration import APPROACH
+from lgp.modes.modes import Mode, Switch
+from lgp.refinement.approach import approach_rows, approaches
 from lgp.refinement.callbacks import VectorFunction
+from lgp.refinement.contacts import gripped
 from lgp.refinement.distance_rows import DistanceRows, Offsets, Placement
 from lgp.refinement.keyframes import grip_width
 from lgp.refinement.layout import CheckPoint, Layout
-from lgp.refinement.modes import Mode, Switch, gripped, hand_exclusions
 from lgp.refinement.named_rows import Block, NamedRows, named_rows
-from lgp.refinement.pairs import Pair, mode_pairs
+from lgp.refinement.pairs import Pair, segment_pairs
 from lgp.refinement.program_parts import ObjectTrack, gripper_function
 
 
@@ -55,6 +58,7 @@ class Program:
     keep: list[Any] = field(default_factory=list)  # callbacks the expressions use
     named: NamedRows | None = None  # the rows g[:named.size]: named.rows(x[named_cols])
     named_cols: np.ndarray | None = None
+    approach: NamedRows | None = None  # then the approach rows: approach.rows(x[approach.cols])
     distances: DistanceRows | None = None  # the distance rows are distances(x) − margins
     candidates: Candidates | None = None
     active: np.ndarray | None = None  # which candidates are rows of the program
@@ -64,10 +68,22 @@ class Program:
         """Joint array (N+1, nq) of a decision vector."""
         return np.asarray(x, dtype=float).reshape(self.layout.points, self.nq)
 
+    def row_parts(self) -> list[tuple[NamedRows, list[int]]]:
+        """The SX row functions of g before the distance rows, each with the x indices it takes."""
+        parts = [(self.named, self.named_cols.tolist())]  # type: ignore[union-attr]
+        if self.approach is not None:
+            parts.append((self.approach, self.approach.cols.tolist()))
+        return parts  # type: ignore[return-value]
+
+    @property
+    def named_size(self) -> int:
+        """How many rows of g come before the distance rows."""
+        return sum(part.size for part, _ in self.row_parts())
+
     @property
     def curved(self) -> Any:
-        """The named rows (all but the distance rows) as an expression of x."""
-        return self.named.rows(self.x[self.named_cols.tolist()])  # type: ignore[union-attr]
+        """The named and approach rows (all but the distance rows) as an expression of x."""
+        return ca.vertcat(*[part.rows(self.x[cols]) for part, cols in self.row_parts()])
 
     def block(self, name: str) -> Block:
         return next(b for b in self.blocks if b.name == name)
@@ -218,12 +234,26 @@ def skeleton_rows(world: World, modes: list[Mode], switches: list[Switch | None]
     return named_rows(b.x, *_stack_rows(b))
 
 
+def path_rows(world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None],
+              distance: dict[str, float] | None = None) -> NamedRows | None:
+    """The approach rows of a path program (lgp.refinement.approach) on x itself (None: none);
+    `distance[grasp kind]` [m], the declaration's defaults if not given."""
+    specs = approaches(layout, modes, switches, dict(APPROACH) if distance is None else distance)
+    if not specs:
+        return None
+    b = _Builder(world, layout, modes, switches)
+    for a in specs:
+        b.rows += approach_rows(a, b.gripper_column, lambda r, i: b.q[world.q_slices[r], i])
+    return named_rows(b.x, *_stack_rows(b), direct=True)
+
+
 def build_program(world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None],
                   x0: np.ndarray | None = None, active: np.ndarray | None = None,
-                  cands: Candidates | None = None, named: NamedRows | None = None) -> Program:
+                  cands: Candidates | None = None, named: NamedRows | None = None,
+                  approach: NamedRows | None = None) -> Program:
     """Assemble the NLP of one skeleton; nothing is solved here. Distance rows: the candidates
     in `active` (a mask), else those near at x0 (all without x0); `named`: the skeleton's
-    named rows if already built."""
+    named rows if already built; `approach`: its path's approach rows (`path_rows`)."""
     cands = cands if cands is not None else candidates(world, layout, modes, switches)
     named = named if named is not None else skeleton_rows(world, modes, switches)
     if active is None:
@@ -233,6 +263,10 @@ def build_program(world: World, layout: Layout, modes: list[Mode], switches: lis
     cols = named.x_cols(layout.steps, world.nq)
     g = named.rows(b.x[cols.tolist()])
     lbg, ubg, blocks = named.lbg, named.ubg, list(named.blocks)
+    if approach is not None:
+        g = ca.vertcat(g, approach.rows(b.x[approach.cols.tolist()]))
+        blocks += [Block(blk.name, blk.start + int(lbg.size), blk.size) for blk in approach.blocks]
+        lbg, ubg = np.concatenate([lbg, approach.lbg]), np.concatenate([ubg, approach.ubg])
     margins, rows, fn = cands.margins[idx], None, None
     if idx.size:
         rows = cands.rows(idx, float(margins.max()) + DISTANCE_CAP)
@@ -246,8 +280,8 @@ def build_program(world: World, layout: Layout, modes: list[Mode], switches: lis
     frames = ca.Function("frames", [b.x], b.object_frames())
     start = np.tile(world.q_start(), layout.points) if x0 is None else x0
     return Program(layout, b.nq, b.x, b.cost(), g, lbg, ubg, lbx, ubx, start, blocks, modes, switches,
-                   frames, b.tracks.objects, list(named.infeasible), [fn], named, cols, rows, cands, active,
-                   margins if idx.size else None)
+                   frames, b.tracks.objects, list(named.infeasible) + list(approach.infeasible if approach else []),
+                   [fn], named, cols, approach, rows, cands, active, margins if idx.size else None)
 
 
 def _bounds(world: World, layout: Layout, modes: list[Mode],
@@ -266,22 +300,26 @@ def _bounds(world: World, layout: Layout, modes: list[Mode],
     return lbx.ravel(), ubx.ravel()
 
 
-def _active_pairs(b: _Builder, c: CheckPoint, cache: dict[int, list[Pair]]) -> dict[tuple, float]:
+def _segment_pairs(b: _Builder, c: CheckPoint, j: int, cache: dict[tuple, list[Pair]]) -> list[Pair]:
+    """The pairs of segment j at check point c: on its last step, its first, or elsewhere."""
+    at = c.index + c.alpha
+    key = (j, at >= b.layout.keyframe(j + 1) - 1, at <= b.layout.keyframe(j) + 1)
+    if key not in cache:
+        cache[key] = segment_pairs(b.world, b.switches, b.modes, j, b.world.scene.options.margin, *key[1:])
+    return cache[key]
+
+
+def _active_pairs(b: _Builder, c: CheckPoint, cache: dict[tuple, list[Pair]]) -> dict[tuple, float]:
     """Pairs constrained at check point c with their margin: moving pairs active in every
     segment c belongs to; static pairs only at the keyframe that starts their mode."""
-    per_segment = []
-    for j in c.segments:
-        if j not in cache:
-            excl = hand_exclusions(b.switches, b.modes, j)
-            cache[j] = mode_pairs(b.world, b.modes[j], excl, b.world.scene.options.margin)
-        per_segment.append({(p.a, p.b): p for p in cache[j]})
+    per_segment = [{(p.a, p.b): p for p in _segment_pairs(b, c, j, cache)} for j in c.segments]
     common = set.intersection(*[set(d) for d in per_segment])
     at_keyframe = c.is_point and c.index % b.layout.steps == 0
-    floor = 0.0 if at_keyframe else CONTACT_CLEARANCE
-    active = {k: max(floor, min(d[k].margin for d in per_segment)) for k in common if per_segment[0][k].moving}
+    active = {k: max(0.0 if at_keyframe or per_segment[0][k].slides else CONTACT_CLEARANCE,
+                     min(d[k].margin for d in per_segment)) for k in common if per_segment[0][k].moving}
     last = c.segments[-1]
     if c.is_point and c.index == b.layout.keyframe(last) and last > 0:
-        active.update({(p.a, p.b): p.margin for p in cache[last] if not p.moving})
+        active.update({(p.a, p.b): p.margin for p in _segment_pairs(b, c, last, cache) if not p.moving})
     return active
 
 
@@ -289,7 +327,7 @@ def _collisions(b: _Builder, window: float) -> Candidates:
     """Placements of both bodies of every pair at every check point where it must keep apart,
     with their margins. Pairs no decision variable can move are left out (the start check
     covers them)."""
-    cache: dict[int, list[Pair]] = {}
+    cache: dict[tuple, list[Pair]] = {}
     where: dict[tuple, list[tuple[int, float]]] = {}
     for ci, c in enumerate(b.checks):
         if c.is_point and c.index == 0:

@@ -17,9 +17,9 @@ import numpy as np
 
 from lgp.geometry.pose import compose, inverse, pose_column, pose_from_column
 from lgp.geometry.world import World
+from lgp.modes.modes import Mode, Switch
 from lgp.refinement.keyframes import Hand, Rows, grasp_rows, placement_rows, surface
 from lgp.refinement.layout import CheckPoint, Layout
-from lgp.refinement.modes import Mode, Switch
 
 
 def gripper_function(robot: Any) -> ca.Function:
@@ -106,7 +106,7 @@ class ObjectTrack:
             st = self.state[k].get(surf.body)
             frame = pose_from_column(st[1] if st else _column_of(self.world.scene.body(surf.body).pose))
         obj = pose_from_column(self.state[k][sw.object][1])
-        return placement_rows(name, sw.placement, body, obj, frame, surf, 0.005)
+        return placement_rows(name, sw.placement, body, obj, frame, surf)
 
 
 _COMPOSE: list[ca.Function] = []

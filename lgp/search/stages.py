@@ -13,13 +13,13 @@ import numpy as np
 
 from lgp.geometry.world import World
 from lgp.logic.skeletons import Skeleton
+from lgp.modes.modes import Mode, Switch
+from lgp.modes.trajectory import Trajectory
 from lgp.problem import Problem
 from lgp.refinement.layout import Layout
-from lgp.refinement.modes import Mode, Switch
 from lgp.refinement.named_rows import NamedRows
 from lgp.refinement.nlp import NlpResult, solve_program
-from lgp.refinement.program import ACTIVE_WINDOW, Program, build_program, candidates, skeleton_rows
-from lgp.refinement.trajectory import Trajectory
+from lgp.refinement.program import ACTIVE_WINDOW, Program, build_program, candidates, path_rows, skeleton_rows
 from lgp.search.blame import action_violations
 from lgp.search.options import SolveOptions, path_hessian
 from lgp.verify.certificate import Certificate, certify
@@ -142,8 +142,9 @@ def _path(problem: Problem, sol: Solution, layout: Layout, x0: np.ndarray, optio
           deadline: float | None, t1: float, stage: str = "path", named: NamedRows | None = None) -> Solution:
     switches, modes = problem.modes(sol.skeleton)
     hessian = path_hessian(options.path_hessian, layout.points * problem.world.nq)
+    approach = path_rows(problem.world, layout, modes, switches, dict(problem.refinement.approach))
     prog, path = _solve_stage(problem.world, layout, modes, switches, x0, options, hessian, deadline, named,
-                              options.path_window)
+                              options.path_window, approach)
     sol.stages[stage] = path
     sol.times["path_s"] = time.perf_counter() - t1
     if not path.success:
@@ -163,7 +164,8 @@ def failed_keyframes(bound: KeyframeBound, reason: str | None = None) -> Solutio
 
 def _solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None],
                  x0: np.ndarray, options: SolveOptions, hessian: str,
-                 deadline: float | None, named: NamedRows | None, window: float) -> tuple[Program, NlpResult]:
+                 deadline: float | None, named: NamedRows | None, window: float,
+                 approach: NamedRows | None = None) -> tuple[Program, NlpResult]:
     """Solve with the distance rows within `window` [m] of their margin at the warm start; if
     a row left out ends up violated, add the rows near the solution and solve again from it
     (at most three rounds). IPOPT stops at the deadline."""
@@ -173,7 +175,8 @@ def _solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list
     for _ in range(3):
         if active is None:
             active = cands.near(x0, window)
-        prog = build_program(world, layout, modes, switches, x0=x0, active=active, cands=cands, named=named)
+        prog = build_program(world, layout, modes, switches, x0=x0, active=active, cands=cands, named=named,
+                             approach=approach)
         res = solve_program(prog, replace(options.nlp, hessian=hessian, deadline=deadline))
         cands = prog.candidates
         if not res.success or cands is None or prog.active is None or prog.active.all():
@@ -188,7 +191,8 @@ def _solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list
 def _certified(problem: Problem, sol: Solution, prog: Program, res: NlpResult, modes: list[Mode],
                switches: list[Switch | None], t0: float) -> Solution:
     sol.trajectory = decode(prog, res.x, modes)
-    sol.certificate = certify(problem.world, problem.refinement, sol.trajectory, list(sol.skeleton.states), switches)
+    sol.certificate = certify(problem.world, problem.refinement, sol.trajectory, list(sol.skeleton.states), switches,
+                              problem.tolerances)
     sol.cost = res.cost
     sol.status = "solved" if sol.certificate.ok else "uncertified"
     sol.reason = "" if sol.certificate.ok else "certificate " + sol.certificate.summary()

@@ -1,7 +1,13 @@
-"""The certificate (seed §5): after solving, independently of the optimiser, check that
-s_k ⊆ Φ(q_k) at every keyframe, that both hands grasp the object at a handover keyframe,
-that objects move only as the modes allow, that the dense path is collision-free, and that
-every joint stays within its limits."""
+"""The certificate (seed §5): after solving, independently of the optimiser, check that the
+trajectory is well formed (finite, starting at the scene's start), that s_k ⊆ Φ(q_k) at every
+keyframe, that both hands grasp the object at a handover keyframe, that objects move only as
+the modes allow, that the dense path is collision-free, and that every joint stays within
+its limits.
+
+It shares no code with the optimiser (nothing from lgp.refinement): what both agree on is
+read from lgp.modes (the declaration, the modes, the tolerances); kinematics is Pinocchio's,
+distances coal's, grasps and supports its own (lgp.verify.grips, lgp.verify.supports).
+"""
 
 from __future__ import annotations
 
@@ -9,12 +15,15 @@ from dataclasses import dataclass
 
 from lgp.geometry.world import World
 from lgp.logic.strips import State
-from lgp.refinement.declaration import Refinement
-from lgp.refinement.keyframes import Hand
-from lgp.refinement.modes import Switch
-from lgp.refinement.trajectory import Trajectory
-from lgp.verify.abstraction import grasped, holds
-from lgp.verify.motion import Poser, limits_ok, modes_ok, sweep
+from lgp.modes.declaration import Refinement
+from lgp.modes.modes import Switch
+from lgp.modes.tolerances import Tolerances
+from lgp.modes.trajectory import Trajectory
+from lgp.verify.abstraction import fluent_problem
+from lgp.verify.grips import grip_problem
+from lgp.verify.motion import limits_ok, modes_ok, sweep
+from lgp.verify.poser import Poser
+from lgp.verify.well_formed import well_formed
 
 
 @dataclass(frozen=True)
@@ -42,61 +51,76 @@ class Certificate:
         return "holds" if not bad else "fails: " + "; ".join(f"{c.name}: {c.detail}" for c in bad)
 
 
-def keyframe_fluents(world: World, refinement: Refinement, traj: Trajectory, states: list[State]) -> Check:
+def keyframe_fluents(world: World, refinement: Refinement, traj: Trajectory, states: list[State],
+                     tol: Tolerances) -> Check:
     """s_k ⊆ Φ(q_k) for the fluents with a geometric meaning, at every keyframe k."""
     poser = Poser(world)
     for k, (i, s) in enumerate(zip(traj.keyframes, states)):
         poser.update(traj.q[i])
-        grippers = {r: poser.gripper(r) for r in world.robots}
         frames = traj.frames_at(i)
-        missing = sorted(str(a) for a in s if not holds(world, refinement, traj.modes[k], grippers, frames, a))
-        if missing:
-            return Check("fluents", False, f"keyframe {k}: {', '.join(missing)} not true geometrically")
+        for atom in sorted(s, key=str):
+            why = fluent_problem(world, refinement, traj.modes[k], poser, traj.q[i], frames, atom, tol)
+            if why is not None:
+                return Check("fluents", False, f"keyframe {k} (point {i}): {atom} not true geometrically: {why}")
     return Check("fluents", True, f"s_k ⊆ Φ(q_k) at all {len(states)} keyframes")
 
 
-def handover_grasps(world: World, traj: Trajectory, switches: list[Switch | None]) -> Check:
-    """At every handover keyframe the giver still grasps the object as it did before (the
-    receiver's grasp is `holding` in s_k, checked with the fluents)."""
+def handover_grasps(world: World, traj: Trajectory, switches: list[Switch | None], tol: Tolerances) -> Check:
+    """At every handover keyframe the giver still grasps the object (the receiver's grasp is
+    `holding` in s_k, checked with the fluents)."""
     poser = Poser(world)
     handovers = [(k, sw) for k, sw in enumerate(switches, start=1) if sw is not None and sw.kind == "handover"]
     for k, sw in handovers:
         i = traj.keyframes[k]
         poser.update(traj.q[i])
-        robot = world.robots[sw.robot]
-        hand = Hand(robot.spec.grasp_depth, robot.max_open)
         kind = traj.modes[k - 1].grasp(sw.object)
-        if not grasped(world.scene, kind, hand, poser.gripper(sw.robot), traj.frames_at(i)[sw.object], sw.object):
-            return Check("handovers", False, f"keyframe {k}: {sw.robot} no longer grasps {sw.object} ({kind})")
+        why = grip_problem(world, poser, sw.robot, sw.object, traj.frames_at(i)[sw.object], kind, traj.q[i], tol)
+        if why is not None:
+            return Check("handovers", False, f"keyframe {k}: {sw.robot} no longer grasps {sw.object}: {why}")
     return Check("handovers", True, f"both hands grasp the object at all {len(handovers)} handover keyframes")
 
 
-def certify(world: World, refinement: Refinement, traj: Trajectory, states: list[State],
-            switches: list[Switch | None]) -> Certificate:
-    """Run every check on a trajectory whose keyframes should realise `states`."""
-    checks = [keyframe_fluents(world, refinement, traj, states)]
-    if any(sw is not None and sw.kind == "handover" for sw in switches):
-        checks.append(handover_grasps(world, traj, switches))
-    checks.append(Check("modes", *modes_ok(world, traj)))
-    checks.append(Check("limits", *limits_ok(world, traj.q)))
-    sw = sweep(world, traj, switches)
+def collisions(world: World, traj: Trajectory, switches: list[Switch | None], tol: Tolerances) -> Check:
+    """The continuous sweep, with the clearance achieved per kind of pair."""
+    sw = sweep(world, traj, switches, contact_tol=tol.contact)
+    kinds = ", ".join(f"{k} {v * 1e3:.1f} mm" for k, v in (sw.kinds or {}).items())
     detail = (f"min distance {sw.worst:.4f} m ({sw.where}) over {sw.samples} distance evaluations, "
-              f"continuous between samples; robot–obstacle clearance {sw.clearance:.4f} m")
+              f"continuous between samples, at most {tol.contact * 1e3:.1f} mm penetration; smallest per kind: "
+              f"{kinds}; robot–obstacle clearance {sw.clearance * 1e3:.1f} mm against a margin of "
+              f"{tol.margin * 1e3:.1f} mm")
     if sw.open_steps:
         detail += f"; {sw.open_steps} steps between samples could not be settled"
-    checks.append(Check("collisions", sw.ok, detail))
+    return Check("collisions", sw.ok, detail)
+
+
+def certify(world: World, refinement: Refinement, traj: Trajectory, states: list[State],
+            switches: list[Switch | None], tol: Tolerances | None = None) -> Certificate:
+    """Run every check on a trajectory whose keyframes should realise `states`."""
+    tol = tol or Tolerances(margin=world.scene.options.margin, stack=refinement.stack_tolerance)
+    form = well_formed(world, traj, states)
+    if form:
+        return Certificate((Check("well-formed", False, form),))
+    checks = [Check("well-formed", True, "finite values, starting at the scene's start"),
+              keyframe_fluents(world, refinement, traj, states, tol)]
+    if any(sw is not None and sw.kind == "handover" for sw in switches):
+        checks.append(handover_grasps(world, traj, switches, tol))
+    checks.append(Check("modes", *modes_ok(world, traj)))
+    checks.append(Check("limits", *limits_ok(world, traj.q, tol.joint)))
+    checks.append(collisions(world, traj, switches, tol))
     return Certificate(tuple(checks))
 
 
 def check_start(world: World, refinement: Refinement, traj: Trajectory, s0: State,
-                switches: list[Switch | None]) -> list[str]:
+                switches: list[Switch | None], tol: Tolerances | None = None) -> list[str]:
     """Why the start cannot be refined (empty if it can): s_0 ⊄ Φ(q_0), or bodies that must
     keep apart already touch. `traj` holds the start alone (one point, mode m_0)."""
     from lgp.verify.motion import start_distances
 
+    tol = tol or Tolerances(margin=world.scene.options.margin, stack=refinement.stack_tolerance)
     problems = []
-    fl = keyframe_fluents(world, refinement, traj, [s0])
+    fl = keyframe_fluents(world, refinement, traj, [s0], tol)
     if not fl.ok:
-        problems.append(fl.detail.replace("keyframe 0: ", "start: "))
-    problems += start_distances(world, traj, switches)
+        problems.append(fl.detail.replace("keyframe 0 (point 0): ", "start: "))
+    problems += start_distances(world, traj, switches, tol.contact)
     return problems
+

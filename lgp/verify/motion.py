@@ -13,10 +13,12 @@ import numpy as np
 
 from lgp.geometry.distance import PairDistance
 from lgp.geometry.world import BodyRef, World
-from lgp.refinement.modes import Mode, Switch, hand_exclusions
-from lgp.refinement.pairs import Pair, mode_pairs
-from lgp.refinement.trajectory import Trajectory
+from lgp.modes.modes import Mode, Switch
+from lgp.modes.tolerances import Tolerances
+from lgp.modes.trajectory import Trajectory
+from lgp.verify.bodies import Pair, segment_pairs
 from lgp.verify.motion_bound import MotionBound
+from lgp.verify.poser import Poser
 
 
 @dataclass(frozen=True)
@@ -29,34 +31,10 @@ class SweepResult:
     samples: int
     clearance: float  # smallest robot–obstacle distance [m]
     open_steps: int = 0  # steps between samples the bisection could not settle (then not ok)
+    kinds: dict[str, float] | None = None  # smallest distance [m] per kind of pair ("robot–obstacle", ...)
 
 
-class Poser:
-    """World poses of robot geometries and gripper frames with Pinocchio."""
-
-    def __init__(self, world: World) -> None:
-        import pinocchio as pin
-
-        self.pin, self.world = pin, world
-        self.data = {n: (r.model.createData(), r.geometry.createData()) for n, r in world.robots.items()}
-        self.pair_distances: dict[tuple, PairDistance] = {}  # coal solvers of the pairs met, kept
-
-    def update(self, q: np.ndarray) -> None:
-        for name, robot in self.world.robots.items():
-            data, gdata = self.data[name]
-            qr = q[self.world.q_slices[name]]
-            self.pin.framesForwardKinematics(robot.model, data, qr)
-            self.pin.updateGeometryPlacements(robot.model, data, robot.geometry, gdata)
-
-    def gripper(self, robot: str) -> np.ndarray:
-        data = self.data[robot][0]
-        return np.array(data.oMf[self.world.robots[robot].gripper_frame].homogeneous)
-
-    def link(self, robot: str, index: int) -> np.ndarray:
-        return np.array(self.data[robot][1].oMg[index].homogeneous)
-
-
-def limits_ok(world: World, q: np.ndarray, tol: float = 1e-6) -> tuple[bool, str]:
+def limits_ok(world: World, q: np.ndarray, tol: float = Tolerances().joint) -> tuple[bool, str]:
     lo, hi = world.limits()
     bad = np.argwhere((q < lo - tol) | (q > hi + tol))
     if bad.size == 0:
@@ -66,7 +44,8 @@ def limits_ok(world: World, q: np.ndarray, tol: float = 1e-6) -> tuple[bool, str
 
 
 def modes_ok(world: World, traj: Trajectory, tol: float = 1e-6) -> tuple[bool, str]:
-    """Resting objects keep their world pose, held ones their pose relative to the gripper."""
+    """Resting objects keep their world pose, held ones their pose relative to the gripper,
+    and a holder's fingers keep their opening while it holds."""
     poser = Poser(world)
     for j in range(len(traj.keyframes) - 1):
         rel0: dict[str, np.ndarray] = {}
@@ -75,27 +54,38 @@ def modes_ok(world: World, traj: Trajectory, tol: float = 1e-6) -> tuple[bool, s
             for b, f in traj.frames_at(i).items():
                 r = traj.modes[j].holder(b)
                 rel = np.linalg.inv(poser.gripper(r)) @ f if r else f
-                if np.abs(rel - rel0.setdefault(b, rel)).max() > tol:
+                drift = float(np.abs(rel - rel0.setdefault(b, rel)).max())
+                if drift > tol:
                     what = f"moves relative to {r}'s gripper" if r else "moves while resting"
-                    return False, f"{b} {what} at point {i} (segment {j})"
-    return True, "objects rest or move rigidly with the gripper that holds them"
+                    return False, f"{b} {what} at point {i} (segment {j}) by {drift * 1e3:.2f} mm"
+        bad = _fingers_moved(world, traj, j, tol)
+        if bad:
+            return False, bad
+    return True, "objects rest or move rigidly with the gripper that holds them, its fingers kept closed"
+
+
+def _fingers_moved(world: World, traj: Trajectory, j: int, tol: float) -> str:
+    """Why a holder's fingers do not keep their opening over segment j ('' if they do)."""
+    first, last = traj.keyframes[j], traj.keyframes[j + 1]
+    for b, r in traj.modes[j].held:
+        start = world.q_slices[r].start
+        idx = [start + f for f in world.robots[r].finger_idx]
+        change = np.abs(traj.q[first:last + 1, idx] - traj.q[first, idx]).max() if idx else 0.0
+        if change > tol:
+            return f"{r}'s fingers move by {change * 1e3:.2f} mm while it holds {b} (segment {j})"
+    return ""
 
 
 def _pairs(world: World, traj: Trajectory, switches: list[Switch | None], j: int) -> list[Pair]:
-    excl = hand_exclusions(switches, traj.modes, j)
-    return mode_pairs(world, traj.modes[j], excl, world.scene.options.margin)
+    return segment_pairs(world, switches, traj.modes, j)
 
-
-#: penetration [m] the certificate tolerates: below the 1 mm of its placement checks; a
-#: joint-space step into a contact dips a few tenths of a millimetre between check points
-CONTACT_TOL = 5e-4
 
 #: distance evaluations the bisection of steps may add to one sweep
 BISECTION_LIMIT = 100_000
 
 
 def sweep(world: World, traj: Trajectory, switches: list[Switch | None],
-          resolution: float = 0.005, contact_tol: float = CONTACT_TOL) -> SweepResult:
+          resolution: float = 0.005, contact_tol: float = Tolerances().contact) -> SweepResult:
     """Signed distances of every pair the modes forbid to touch, along the whole path.
 
     Samples are `resolution` [rad or m] apart in every joint. Between two samples a pair's
@@ -109,8 +99,9 @@ def sweep(world: World, traj: Trajectory, switches: list[Switch | None],
     for j in range(len(traj.keyframes) - 1):
         _sweep_segment(world, traj, switches, j, poser, bound, state, resolution)
     ok = state.worst >= -contact_tol and not state.open_steps
-    return SweepResult(bool(ok), float(state.worst), state.where, state.n, float(state.clearance),
-                       state.open_steps)
+    kinds = {KINDS[k]: float(v) for k, v in enumerate(state.kinds) if np.isfinite(v)}
+    return SweepResult(bool(ok), float(state.worst), state.where, state.n, float(state.kinds[0]),
+                       state.open_steps, kinds)
 
 
 class _SweepState:
@@ -118,19 +109,28 @@ class _SweepState:
     bisection could not settle within BISECTION_LIMIT."""
 
     def __init__(self, tol: float) -> None:
-        self.worst, self.where, self.clearance, self.n, self.tol = np.inf, "", np.inf, 0, tol
+        self.worst, self.where, self.n, self.tol = np.inf, "", 0, tol
+        self.kinds = np.full(len(KINDS), np.inf)
         self.bisected, self.open_steps = 0, 0
 
     def record(self, world: World, p: Pair, d: float, where: str) -> None:
         self.n += 1
-        if _is_clearance(p):
-            self.clearance = min(self.clearance, d)
+        k = kind_of(p)
+        self.kinds[k] = min(self.kinds[k], d)
         if d < self.worst:
             self.worst, self.where = d, f"{_name(world, p.a)}–{_name(world, p.b)} at point {where}"
 
 
-def _is_clearance(p: Pair) -> bool:
-    return p.a[0] == "link" and p.b[0] == "obstacle"
+#: kinds of pairs whose smallest distance the certificate reports (robot–obstacle first: the clearance)
+KINDS = ("robot–obstacle", "robot–object", "robot–robot", "object–obstacle", "object–object")
+
+
+def kind_of(p: Pair) -> int:
+    """Index in KINDS of a pair's kind (a robot's two links count as robot–robot)."""
+    a, b = p.a[0], p.b[0]
+    if a == "link":
+        return {"obstacle": 0, "object": 1, "link": 2}[b]
+    return 3 if b == "obstacle" else 4
 
 
 @dataclass
@@ -166,21 +166,19 @@ def _sweep_segment(world: World, traj: Trajectory, switches: list[Switch | None]
     at = {r: k for k, r in enumerate(bodies)}
     ia, ib = np.array([at[p.a] for p in seg.pairs]), np.array([at[p.b] for p in seg.pairs])
     motion = bound.body_rows(bodies, seg.holder, {b: seg.offset(b) for b in seg.holder})
-    clear = np.array([_is_clearance(p) for p in seg.pairs])
+    kind = np.array([kind_of(p) for p in seg.pairs])
     lower = np.full(len(seg.pairs), -np.inf)  # a lower bound on each pair's distance at the last sample
     prev = traj.q[first]
     for i in range(first, last):
         steps = max(1, int(np.ceil(np.abs(traj.q[i + 1] - traj.q[i]).max() / resolution)))
         for s in range(steps + 1 if i == last - 1 else steps):
-            if i == 0 and s == 0:
-                continue  # the start is checked on its own
             q = traj.q[i] + (traj.q[i + 1] - traj.q[i]) * (s / steps)
             moved = motion(q - prev)
             m = moved[ia] + moved[ib]
             before, lower = lower, lower - m
-            # a pair whose lower bound stays above what is reported (the minimum; for robot–obstacle
-            # pairs also the clearance) cannot change it: only the others are computed
-            floor = np.where(clear, min(state.worst, state.clearance), state.worst)
+            # a pair whose lower bound stays above what is reported (the minimum of its kind, at
+            # most the overall minimum) cannot change it: only the others are computed
+            floor = np.minimum(state.kinds[kind], state.worst)
             due = np.flatnonzero(~(lower > floor))
             if due.size:
                 poser.update(q)
@@ -248,7 +246,8 @@ def _name(world: World, ref: BodyRef) -> str:
     return str(ref[1])
 
 
-def start_distances(world: World, traj: Trajectory, switches: list[Switch | None], tol: float = 1e-4) -> list[str]:
+def start_distances(world: World, traj: Trajectory, switches: list[Switch | None],
+                    tol: float = Tolerances().contact) -> list[str]:
     """Pairs in collision at the start configuration (moving and static ones)."""
     poser = Poser(world)
     rel = _relative_poses(poser, traj, 0, traj.modes[0])

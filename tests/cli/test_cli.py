@@ -79,13 +79,13 @@ def test_solve_json_has_the_design_keys(solved: tuple) -> None:
     assert data["joint_names"] == ["x", "y"]
     robot = data["robots"]["r"]
     assert robot["model"].endswith("point_xy.urdf")
-    assert robot["base"] == [0.0, 0.0, 0.02, 0.0, 0.0, 0.0, 1.0]
+    assert robot["base"] == [0.0, 0.0, 0.035, 0.0, 0.0, 0.0, 1.0]
     assert robot["gripper"] == "gripper"
     traj = data["trajectory"]
     n = len(traj["t"])
     assert n == 25 and len(traj["q"]) == n and all(len(q) == 2 for q in traj["q"])
     assert traj["q"][0] == [0.1, 0.1]
-    assert set(data["objects"]) == {"box", "disc"}
+    assert set(data["objects"]) == {"box", "disc", "table_top", "shelf_top"}
     assert data["objects"]["box"]["shape"] == "box" and data["objects"]["box"]["size"] == [0.04, 0.04, 0.04]
     assert data["objects"]["disc"]["shape"] == "cylinder" and data["objects"]["disc"]["size"] == [0.2, 0.1]
     for obj in data["objects"].values():
@@ -167,7 +167,7 @@ def test_scene_yaml_syntax_error_names_line(make_lab: Callable[..., Path], tmp_p
 def test_box_with_two_sizes(make_lab: Callable[..., Path], tmp_path: Path) -> None:
     lab = make_lab()
     replace_once(lab / "scene.yaml", "size: [0.04, 0.04, 0.04]", "size: [0.04, 0.04]")
-    assert_input_error(lgp_solve(lab, cwd=tmp_path), f"{lab / 'scene.yaml'}:12:", "objects.box.size", "3 numbers")
+    assert_input_error(lgp_solve(lab, cwd=tmp_path), f"{lab / 'scene.yaml'}:14:", "objects.box.size", "3 numbers")
 
 
 def test_refinement_names_an_action_the_domain_lacks(make_lab: Callable[..., Path], tmp_path: Path) -> None:

@@ -76,11 +76,11 @@ def test_object_changes_hands_without_moving(handover, programs, seed: int) -> N
 
 def test_fingers_in_the_bounds(programs) -> None:  # type: ignore[no-untyped-def]
     """a closed (0.025 each) from the pick keyframe through the handover keyframe, b closed from
-    the handover keyframe until before the place keyframe; open (0.04) otherwise."""
+    the handover keyframe through the place keyframe; open (0.04) otherwise."""
     prog = programs["path"]
     lo, hi = prog.lbx.reshape(prog.layout.points, -1), prog.ubx.reshape(prog.layout.points, -1)
     k1, k2, k3 = prog.layout.keyframes()[1:]
-    for fingers, closed in (((7, 8), range(k1, k2 + 1)), ((16, 17), range(k2, k3))):
+    for fingers, closed in (((7, 8), range(k1, k2 + 1)), ((16, 17), range(k2, k3 + 1))):
         for i in range(1, prog.layout.points):
             want = 0.025 if i in closed else 0.04
             assert np.allclose(lo[i, list(fingers)], want) and np.allclose(hi[i, list(fingers)], want), i

@@ -39,7 +39,7 @@ def test_handover_is_solved_and_certified(solved) -> None:  # type: ignore[no-un
     assert solved.status == "solved", solved.reason
     cert = solved.best.certificate
     assert cert.ok, cert.summary()
-    assert [c.name for c in cert.checks] == ["fluents", "handovers", "modes", "limits", "collisions"]
+    assert [c.name for c in cert.checks] == ["well-formed", "fluents", "handovers", "modes", "limits", "collisions"]
 
 
 def test_both_hands_grasp_at_the_handover_and_b_alone_after(handover, solved) -> None:  # type: ignore
@@ -83,7 +83,7 @@ def test_certificate_fails_when_the_giver_lets_go_early(handover, solved) -> Non
     traj = solved.best.trajectory
     q = traj.q.copy()
     q[traj.keyframes[2], problem.world.q_slices["a"]] = problem.world.robots["a"].q_start
-    check = handover_grasps(problem.world, replace(traj, q=q), switches)
+    check = handover_grasps(problem.world, replace(traj, q=q), switches, problem.tolerances)
     assert not check.ok and "a no longer grasps b1" in check.detail
 
 

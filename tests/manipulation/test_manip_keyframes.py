@@ -15,8 +15,9 @@ import pytest
 from manipulation_helpers import MODELS
 
 from lgp.geometry.scene import Body, Scene
+from lgp.modes.tolerances import Tolerances
 from lgp.refinement.keyframes import Hand, Surface, grasp_residuals, grip_width, placement_rows, surface
-from lgp.verify.abstraction import rests_on
+from lgp.verify.supports import rests_on
 
 BOX = Body("b1", "box", (0.05, 0.05, 0.05), np.eye(4))
 LONG = Body("long", "box", (0.04, 0.08, 0.05), np.eye(4))  # narrower along x
@@ -161,18 +162,18 @@ def test_side_grasp_of_a_long_box_approaches_along_its_long_axis() -> None:
 @pytest.mark.parametrize("kind, r", [("top", down()), ("side", side(np.array([1.0, 0, 0])))])
 def test_box_wider_than_max_open_fails_on_a_row_nothing_can_change(kind: str, r: np.ndarray) -> None:
     rows = grasp_residuals(kind, r, np.zeros(3), WIDE, PANDA)
-    assert "fingers_fit" in names(rows)
-    assert violated(rows) == ["fingers_fit"]  # the pose itself is a fine grasp
-    fit = next(row for row in rows if row[0] == "fingers_fit")
+    fit = next(row for row in rows if row[0].startswith("fingers_fit"))
+    assert fit[0] == "fingers_fit (the object is 100 mm wide, the gripper opens 80 mm)"  # both widths named
+    assert violated(rows) == [fit[0]]  # the pose itself is a fine grasp
     assert float(np.array(fit[1]).ravel()[0]) == pytest.approx(0.1) and float(fit[3][-1]) == pytest.approx(0.08)
     # symbolically: the row depends on no entry of the gripper pose
     rs, ps = ca.SX.sym("r", 3, 3), ca.SX.sym("p", 3)
-    sym = next(row for row in grasp_residuals(kind, rs, ps, WIDE, PANDA) if row[0] == "fingers_fit")
+    sym = next(row for row in grasp_residuals(kind, rs, ps, WIDE, PANDA) if row[0].startswith("fingers_fit"))
     assert ca.jacobian(sym[1], ca.vertcat(ca.vec(rs), ps)).nnz() == 0
     # boxes the hand can close on have no such row
     for body in (BOX, LONG, Body("flat", "box", (0.06, 0.12, 0.05), np.eye(4))):
-        assert "fingers_fit" not in names(grasp_residuals(kind, r, np.zeros(3), body, PANDA))
-    assert "fingers_fit" not in names(grasp_residuals(kind, r, np.zeros(3), WIDE, Hand()))  # suction
+        assert not any(n.startswith("fingers_fit") for n in names(grasp_residuals(kind, r, np.zeros(3), body, PANDA)))
+    assert not any(n.startswith("fingers_fit") for n in names(grasp_residuals(kind, r, np.zeros(3), WIDE, Hand())))
 
 
 # --- placement -----------------------------------------------------------------------------------
@@ -184,14 +185,14 @@ WORLD = (np.eye(3), np.zeros(3))
 
 def place(surf: Surface, r: np.ndarray, p: list[float], kind: str = "region", body: Body = BOX,
           frame: tuple = WORLD) -> list[str]:
-    return violated(placement_rows("k2.place", kind, body, (r, np.array(p, float)), frame, surf, 0.005))
+    return violated(placement_rows("k2.place", kind, body, (r, np.array(p, float)), frame, surf))
 
 
 def test_placement_rows_are_named_per_keyframe() -> None:
     rows = placement_rows("k2.place(panda,b1,goal)", "region", BOX, (np.eye(3), np.array([0.5, 0.2, 0.025])),
-                          WORLD, GOAL, 0.005)
+                          WORLD, GOAL)
     assert [r[0] for r in rows] == [f"k2.place(panda,b1,goal).{n}" for n in ("on_surface", "upright", "inside")]
-    rows = placement_rows("k4.stack", "stack", BOX, WORLD, WORLD, GOAL, 0.005)
+    rows = placement_rows("k4.stack", "stack", BOX, WORLD, WORLD, GOAL)
     assert names(rows) == ["on_surface", "upright", "centred"]
 
 
@@ -251,7 +252,7 @@ R_LOW, P_LOW = rz(0.3), np.array([0.5, 0.1, 0.025])
 def stack(lower: Body, local: list[float]) -> list[str]:
     scene = Scene("s", (), (), (lower, BOX), ())
     surf = surface(scene, lower.name)
-    return violated(placement_rows("k4.stack", "stack", BOX, _on(lower, R_LOW, P_LOW, local), (R_LOW, P_LOW), surf, 0.005))
+    return violated(placement_rows("k4.stack", "stack", BOX, _on(lower, R_LOW, P_LOW, local), (R_LOW, P_LOW), surf))
 
 
 LOWER = Body("b0", "box", (0.05, 0.05, 0.05), np.eye(4))  # the tower's boxes: equal sizes
@@ -270,20 +271,13 @@ def test_stack_holds_centred_and_fails_6mm_off_centre(lower: Body) -> None:
     assert "centred" in stack(lower, [0.0, -0.006])
 
 
-def test_stack_4mm_off_centre_on_a_bigger_box_holds() -> None:
-    assert stack(BIG, [0.004, 0.0]) == []
-    assert stack(BIG, [-0.0028, 0.0028]) == []
-    assert stack(BIG, [0.0035, -0.0035]) == []  # 4.95 mm: inside the 5 mm disc
-    assert "centred" in stack(BIG, [0.0045, -0.0045])  # 6.4 mm off: within ±5 mm per axis, not in the disc
-
-
-def test_stack_4mm_off_centre_keeps_the_centred_row() -> None:
-    """The `centred` row alone accepts 4 mm on equal boxes (it is the `inside` row that does not)."""
-    assert "centred" not in stack(LOWER, [0.004, 0.0])
-
-
-def test_stack_4mm_off_centre_on_an_equal_box_holds() -> None:
-    assert stack(LOWER, [0.004, 0.0]) == []
+@pytest.mark.parametrize("lower", [LOWER, BIG], ids=["equal-box", "bigger-box"])
+def test_stack_rows_aim_at_the_centre(lower: Body) -> None:
+    """The program aims at the lower box's axis exactly: 4 mm off violates `centred` (the stack
+    tolerance is the certificate's limit, not the program's target)."""
+    assert stack(lower, [0.0, 0.0]) == []
+    assert "centred" in stack(lower, [0.004, 0.0])
+    assert "centred" in stack(lower, [-0.0028, 0.0028])
 
 
 def _frames(lower: Body, local: list[float]) -> tuple[Scene, dict[str, np.ndarray]]:
@@ -294,30 +288,32 @@ def _frames(lower: Body, local: list[float]) -> tuple[Scene, dict[str, np.ndarra
     return Scene("s", (), (), (lower, BOX), ()), {"b0": low, "b1": up}
 
 
+TOL = Tolerances(stack=0.005)
+
+
 def test_certificate_rests_on_for_stacks() -> None:
-    """The certificate's `on(b1, b0)`: on a bigger box centred within 5 mm (+0.1 mm)."""
+    """The certificate's `on(b1, b0)`: on the lower box's top face, its centre within 5 mm of its axis."""
     for lower in (LOWER, BIG):
         scene, frames = _frames(lower, [0.0, 0.0])
-        assert rests_on(scene, frames, "b1", "b0", 0.005)
-    scene, frames = _frames(BIG, [0.004, 0.0])
-    assert rests_on(scene, frames, "b1", "b0", 0.005)
+        assert rests_on(scene, frames, "b1", "b0", TOL) is None
+    for lower in (LOWER, BIG):
+        scene, frames = _frames(lower, [0.004, 0.0])
+        assert rests_on(scene, frames, "b1", "b0", TOL) is None
     scene, frames = _frames(BIG, [0.006, 0.0])
-    assert not rests_on(scene, frames, "b1", "b0", 0.005)
-
-
-def test_certificate_rests_on_equal_box_4mm_off_centre() -> None:
-    scene, frames = _frames(LOWER, [0.004, 0.0])
-    assert rests_on(scene, frames, "b1", "b0", 0.005)
+    assert "off the axis of b0" in str(rests_on(scene, frames, "b1", "b0", TOL))
+    scene, frames = _frames(BIG, [0.0, 0.0])
+    frames["b1"][2, 3] += 0.003  # 3 mm above the lower box: it floats
+    assert "does not rest on b0" in str(rests_on(scene, frames, "b1", "b0", TOL))
 
 
 def test_certificate_rests_on_in_a_region(scenes) -> None:  # type: ignore[no-untyped-def]
-    """The certificate agrees with the program rows on the tower's `spot` (±5 mm for a 5 cm box)."""
+    """The tower's `spot` (±5 mm for a 5 cm box) lies on the table, found under it."""
     scene = scenes[1]
-    base = np.eye(4)
+    frames = {o.name: o.pose for o in scene.obstacles}
     for xy, ok in [((0.5, 0.1), True), ((0.504, 0.096), True), ((0.507, 0.1), False)]:
-        h = base.copy()
+        h = np.eye(4)
         h[:3, 3] = [*xy, 0.025]
-        assert rests_on(scene, {"b1": h}, "b1", "spot", 0.005) is ok, xy
-    h = base.copy()
-    h[:3, 3] = [0.5, 0.1, 0.0275]  # 2.5 mm above: beyond the 1 mm tolerance
-    assert not rests_on(scene, {"b1": h}, "b1", "spot", 0.005)
+        assert (rests_on(scene, frames | {"b1": h}, "b1", "spot", TOL) is None) is ok, xy
+    h = np.eye(4)
+    h[:3, 3] = [0.5, 0.1, 0.0275]  # 2.5 mm above: beyond the 1 mm a contact may be open
+    assert "floats" in str(rests_on(scene, frames | {"b1": h}, "b1", "spot", TOL))

@@ -79,19 +79,20 @@ def test_tower_blocks_are_named_after_keyframe_and_action(programs, kind: str) -
     assert prog.infeasible == []
     sizes = {b.name.rsplit(".", 1)[-1]: b.size for b in prog.blocks}
     assert sizes == {"grasp_down": 3, "grasp_at": 3, "grasp_faces": 1, "on_surface": 1, "upright": 3,
-                     "centred": 1, "inside": 8, "collisions": prog.block("collisions").size}
+                     "centred": 2, "inside": 8, "collisions": prog.block("collisions").size}
     assert sum(b.size for b in prog.blocks) == prog.g.shape[0] == prog.lbg.size
     c = prog.block("collisions")
     assert c.start + c.size == prog.g.shape[0] and c.size > 100
 
 
 def test_fingers_are_fixed_per_mode_in_the_bounds(programs) -> None:  # type: ignore[no-untyped-def]
-    """Open (0.04 each) before a grasp and after a release, at half the box (0.025) while held."""
+    """Open (0.04 each) before a grasp and after a release, at half the box (0.025) while held,
+    from the grasp keyframe through the release keyframe."""
     prog = programs[("panda_tower3", "path")][0]
     lo, hi = prog.lbx.reshape(-1, 9), prog.ubx.reshape(-1, 9)
     assert np.array_equal(lo[:, 7:], hi[:, 7:])
     fingers = lo[1:, 7]
-    held = np.array([(i // 3) % 2 == 1 for i in range(1, prog.layout.points)])  # points 3..5, 9..11, 15..17
+    held = np.array([(i // 3) % 2 == 1 or (i > 0 and i % 6 == 0) for i in range(1, prog.layout.points)])  # 3..6, 9..12, 15..18
     assert np.allclose(fingers[held], 0.025) and np.allclose(fingers[~held], 0.04)
     assert np.allclose(lo[1:, 8], lo[1:, 7])
 
@@ -170,7 +171,8 @@ def test_box_wider_than_the_panda_opens_is_structurally_infeasible(copy_problem)
     switches, modes = p.modes(sk)
     prog = build_program(p.world, Layout(2, 1, 0), modes, switches)
     assert len(prog.infeasible) == 1
-    assert prog.infeasible[0].startswith("k1.pick(panda,b1,table).fingers_fit: ")
+    assert prog.infeasible[0].startswith("k1.pick(panda,b1,table).fingers_fit (the object is 100 mm wide, "
+                                         "the gripper opens 80 mm): ")
     assert "nothing can change it" in prog.infeasible[0]
     assert all("fingers_fit" not in b.name for b in prog.blocks)
     res = solve_program(prog)

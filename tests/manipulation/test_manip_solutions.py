@@ -41,7 +41,7 @@ def test_solved_and_certified(solved, name: str) -> None:  # type: ignore[no-unt
     assert result.status == "solved", result.reason
     best = result.best
     assert best is not None and best.status == "solved" and best.certificate.ok, best.reason
-    assert [c.name for c in best.certificate.checks] == ["fluents", "modes", "limits", "collisions"]
+    assert [c.name for c in best.certificate.checks] == ["well-formed", "fluents", "modes", "limits", "collisions"]
     traj = best.trajectory
     steps = problem.scene.options.steps
     assert traj.q.shape == (len(best.skeleton) * steps + 1, problem.world.nq)
@@ -98,7 +98,7 @@ def test_panda_fingers_open_on_approach_and_close_on_the_box(solved, name: str) 
     fingers = traj.q[:, 7:9]
     held = np.zeros(len(traj.q), dtype=bool)
     for _, _, k0, k1 in held_segments(traj):
-        held[k0:k1] = True  # closed from the grasp keyframe; open again at the release keyframe
+        held[k0:k1 + 1] = True  # closed from the grasp keyframe through the release keyframe
     held[0] = False
     width = problem.scene.body("b1").size[0]
     assert np.allclose(fingers[held], width / 2, atol=1e-9) and np.isclose(width / 2, 0.025)
@@ -115,8 +115,8 @@ def test_tower_is_stacked_on_the_spot(solved) -> None:  # type: ignore[no-untype
     for lower, upper in (("b1", "b2"), ("b2", "b3")):
         lo, up = final[lower], final[upper]
         local = np.linalg.inv(lo) @ up
-        assert np.abs(local[:2, 3]).max() <= 0.005 + 1e-6, (upper, local[:2, 3])  # in the lower box's axes
-        assert np.linalg.norm(up[:2, 3] - lo[:2, 3]) <= 0.005 * np.sqrt(2) + 1e-6
+        # the program aims at the lower box's axis: centred within 1 mm (the certificate would take 5)
+        assert np.linalg.norm(local[:2, 3]) <= 1e-3, (upper, local[:2, 3])
         gap = (up[2, 3] - 0.025) - (lo[2, 3] + 0.025)  # bottom face of upper − top face of lower
         assert abs(gap) <= 1e-3, (upper, gap)
     for b in ("b1", "b2", "b3"):

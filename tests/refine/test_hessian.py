@@ -51,7 +51,7 @@ def test_flat_hessian_is_the_exact_hessian_of_the_named_rows(program, seed: int)
     hess = hessian_of_lagrangian(prog, pose_curvature=False)
     x, sigma, lam = _point(prog, world, seed)
     f, c = prog.f, prog.curved
-    grad = ca.Function("grad", [prog.x], [ca.gradient(sigma * f + ca.dot(ca.DM(lam[:prog.named.size]), c), prog.x)])
+    grad = ca.Function("grad", [prog.x], [ca.gradient(sigma * f + ca.dot(ca.DM(lam[:prog.named_size]), c), prog.x)])
     h = _full(np.array(hess(x, [], sigma, lam)))
     fd = central_jacobian(grad, x)
     assert np.abs(h - fd).max() < 1e-5 * max(1.0, np.abs(fd).max())
@@ -66,6 +66,6 @@ def test_linear_distances_add_the_distance_rows_curvature(program, seed: int) ->
     flat = np.array(hessian_of_lagrangian(prog, pose_curvature=False)(x, [], sigma, lam))
     full = np.array(hessian_of_lagrangian(prog, pose_curvature=True)(x, [], sigma, lam))
     rows = prog.distances
-    curvature = np.array(ca.DM(rows.curvature_sparsity, rows.curvature(x, lam[prog.named.size:])))
+    curvature = np.array(ca.DM(rows.curvature_sparsity, rows.curvature(x, lam[prog.named_size:])))
     assert np.abs((full - flat) - curvature).max() < 1e-12
     assert np.abs(curvature).max() > 1e-3  # the distance rows do curve

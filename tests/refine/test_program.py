@@ -18,8 +18,9 @@ import pytest
 import lgp
 from lgp.logic.skeletons import Skeleton
 from lgp.logic.strips import states_along
+from lgp.modes.modes import Mode
+from lgp.refinement.contacts import hand_free
 from lgp.refinement.layout import CheckPoint, Layout
-from lgp.refinement.modes import Mode, hand_exclusions
 from lgp.refinement.pairs import mode_pairs
 from lgp.refinement.program import build_program
 from lgp.solver import decode
@@ -65,14 +66,15 @@ def test_blocks_are_named_after_keyframe_and_action(program) -> None:  # type: i
 
 
 def test_collision_rows_follow_the_pair_rules(program) -> None:  # type: ignore[no-untyped-def]
-    """25 path points + 24 midpoints; q_0 is not constrained. Segment 0: robot–disc (the box rests,
-    its pair with the disc is static, checked at keyframe 0 = the given start); segment 1: robot–disc
-    and box–disc; keyframe 1 takes only pairs moving in both its segments; keyframe 2 adds the
-    placed box against the disc (static in mode 2, checked at the keyframe that starts it).
-    Points 1..11 and midpoints 0..11: 23 rows; point 12: 1; points 13..23 and midpoints 12..23:
-    2·23 = 46; point 24: 2. Total 72."""
+    """25 path points + 24 midpoints; q_0 is not constrained. Segment 0: the robot against the
+    disc, the table's and the shelf's slabs (the box rests: its pairs are static, checked at
+    keyframe 0 = the given start); segment 1: those and the held box against the three;
+    keyframe 1 takes only pairs moving in both its segments; keyframe 2 the robot's three and the
+    placed box against the disc and the table (static in mode 2, checked at the keyframe that
+    starts it; the shelf's slab carries it). Points 1..11 and midpoints 0..11: 3·23 = 69 rows;
+    point 12: 3; points 13..23 and midpoints 12..23: 6·23 = 138; point 24: 5. Total 215."""
     block = program.block("collisions")
-    assert block.size == 72
+    assert block.size == 215
     assert (program.lbg[block.start:block.start + block.size] == 0).all()
     assert np.isinf(program.ubg[block.start:block.start + block.size]).all()
 
@@ -238,10 +240,11 @@ def test_modes_along_the_lab_skeleton(lab) -> None:  # type: ignore[no-untyped-d
     assert m2.held == () and m2.support("box") == "shelf" and m2.holder("box") is None
 
 
-def test_hand_exclusions(lab) -> None:  # type: ignore[no-untyped-def]
-    """Segment 0 approaches the grasp, 1 holds, 2 has just released: the hand may touch the box in all."""
+def test_point_grasp_frees_the_hand(lab) -> None:  # type: ignore[no-untyped-def]
+    """Segment 0 approaches the grasp, 1 holds, 2 has just released: a point grasp encloses the
+    box (its gripper point lies inside it), so the hand is free against it in all three."""
     _, _, switches, modes = lab
-    assert [hand_exclusions(switches, modes, j) for j in range(3)] == [{("r", "box")}] * 3
+    assert [hand_free(switches, modes, j) for j in range(3)] == [{("r", "box")}] * 3
 
 
 def _pairs(world, mode: Mode, excl: set) -> dict:  # type: ignore[no-untyped-def]
@@ -251,17 +254,22 @@ def _pairs(world, mode: Mode, excl: set) -> dict:  # type: ignore[no-untyped-def
     return out
 
 
+TABLE, SHELF = ("obstacle", "table_top"), ("obstacle", "shelf_top")
+
+
 def test_mode_pairs_of_the_lab(lab) -> None:  # type: ignore[no-untyped-def]
     p, _, switches, modes = lab
     w = p.world
-    excl = [hand_exclusions(switches, modes, j) for j in range(3)]
-    # resting on the table (a flat region: no body to exclude); the hand may touch the box
-    assert _pairs(w, modes[0], excl[0]) == {(LINK, DISC): (0.02, True), (BOX, DISC): (0.0, False)}
-    # held: the box keeps the margin from the disc, which is no support
-    assert _pairs(w, modes[1], excl[1]) == {(LINK, DISC): (0.02, True), (BOX, DISC): (0.02, True)}
+    excl = [hand_free(switches, modes, j) for j in range(3)]
+    robot = {(LINK, DISC): (0.02, True), (LINK, TABLE): (0.02, True), (LINK, SHELF): (0.02, True)}
+    # resting on the table (a region on the table's top, found under it: that pair is left out)
+    assert _pairs(w, modes[0], excl[0]) == robot | {(BOX, DISC): (0.0, False), (BOX, SHELF): (0.0, False)}
+    # held: the box keeps the margin from the disc, which is no support, and 0 from the supports
+    assert _pairs(w, modes[1], excl[1]) == robot | {(BOX, DISC): (0.02, True), (BOX, TABLE): (0.0, True),
+                                                    (BOX, SHELF): (0.0, True)}
     # resting on the shelf
-    assert _pairs(w, modes[2], excl[2]) == {(LINK, DISC): (0.02, True), (BOX, DISC): (0.0, False)}
-    # without the exclusion the hand keeps the margin from the box
+    assert _pairs(w, modes[2], excl[2]) == robot | {(BOX, DISC): (0.0, False), (BOX, TABLE): (0.0, False)}
+    # not free, the hand keeps the margin from the box
     assert _pairs(w, modes[0], set())[(LINK, BOX)] == (0.02, True)
     assert mode_pairs(w, modes[1], excl[1], 0.02) == mode_pairs(w, modes[1], excl[1], 0.02)  # deterministic
 
@@ -275,5 +283,8 @@ def test_mode_pairs_with_a_body_support(make_lab: Callable[..., Path]) -> None:
     world = lgp.load(lab).world
     on_disc = Mode((), (("box", "disc_top"),))
     held = Mode((("box", "r"),), ())
-    assert _pairs(world, on_disc, set()) == {(LINK, DISC): (0.02, True), (LINK, BOX): (0.02, True)}
-    assert _pairs(world, held, {("r", "box")}) == {(LINK, DISC): (0.02, True), (BOX, DISC): (0.0, True)}
+    slabs = {(LINK, TABLE): (0.02, True), (LINK, SHELF): (0.02, True)}
+    assert _pairs(world, on_disc, set()) == slabs | {(LINK, DISC): (0.02, True), (LINK, BOX): (0.02, True),
+                                                     (BOX, TABLE): (0.0, False), (BOX, SHELF): (0.0, False)}
+    assert _pairs(world, held, {("r", "box")}) == slabs | {(LINK, DISC): (0.02, True), (BOX, DISC): (0.0, True),
+                                                           (BOX, TABLE): (0.0, True), (BOX, SHELF): (0.0, True)}

@@ -144,7 +144,7 @@ def test_certificate_holds_and_the_straight_line_would_not(solved, traj) -> None
     """(d) Every certificate check passes; the seed's straight-line check rejects the direct
     motions (start to end, pick to place) but accepts each step of the solved path: it bends."""
     assert solved.certificate.ok
-    assert [c.name for c in solved.certificate.checks] == ["fluents", "modes", "limits", "collisions"]
+    assert [c.name for c in solved.certificate.checks] == ["well-formed", "fluents", "modes", "limits", "collisions"]
     assert all(c.ok for c in solved.certificate.checks)
     k1, k2 = traj.keyframes[1], traj.keyframes[2]
     q = [tuple(p) for p in traj.q]

@@ -105,7 +105,7 @@ def test_skipping_pairs_keeps_the_exact_minimum(monkeypatch, panda_world) -> Non
 
 def _lab_pass(problem, q: np.ndarray):  # type: ignore[no-untyped-def]
     """The seed lab's robot, holding nothing, moving along q (points × 2) after its start."""
-    from lgp.refinement.trajectory import Trajectory
+    from lgp.modes.trajectory import Trajectory
 
     switches, modes = problem.modes(Skeleton((), (problem.task.init,)))
     frames = {b.name: np.repeat(b.pose[None], len(q), axis=0) for b in problem.world.scene.objects}

@@ -13,6 +13,13 @@ from dataclasses import dataclass
 SWITCH_KINDS = ("grasp", "release", "handover")
 #: how a gripper holds an object; `point` = the gripper point on the object's vertical axis
 GRASP_KINDS = ("point", "top", "side")
+#: per grasp kind, how far [m] the gripper backs off along its approach axis z_g before the
+#: grasp keyframe (pre-grasp) and after the release keyframe (post-release); a `point` grasp
+#: has no approach: its gripper point is inside the object it holds (an abstraction of the
+#: seed's lab, not a hand), so only it may overlap the object it approaches or leaves
+APPROACH: dict[str, float] = {"point": 0.0, "top": 0.05, "side": 0.05}
+#: grasp kinds whose gripper lies inside the object (it may overlap it near the keyframe)
+ENCLOSING_GRASPS = ("point",)
 #: how a released object rests; `stack` = centred on the box below within `stack_tolerance`
 PLACEMENT_KINDS = ("region", "stack")
 #: geometric meanings of predicates, with their argument roles in order
@@ -54,3 +61,8 @@ class Refinement:
     switches: dict[str, SwitchDecl]
     fluents: dict[str, FluentDecl]
     stack_tolerance: float = 0.005
+    approach: tuple[tuple[str, float], ...] = tuple(APPROACH.items())
+
+    def approach_of(self, grasp: str) -> float:
+        """Pre-grasp / post-release distance [m] of a grasp kind."""
+        return dict(self.approach).get(grasp, 0.0)

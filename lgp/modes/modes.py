@@ -12,7 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from lgp.logic.strips import Action, Atom, State
-from lgp.refinement.declaration import Refinement
+from lgp.modes.declaration import Refinement
 
 
 @dataclass(frozen=True)
@@ -119,28 +119,3 @@ def mode_sequence(m0: Mode, switches: list[Switch | None]) -> list[Mode]:
     for sw in switches:
         modes.append(next_mode(modes[-1], sw))
     return modes
-
-
-def gripped(modes: list[Mode], switches: list[Switch | None], segments: tuple[int, ...]) -> dict[str, str]:
-    """robot -> the object its fingers close on at a path point in `segments` (two at a
-    keyframe): what it holds in the later mode; at a handover keyframe the giver too, so
-    that both hands hold the object there."""
-    out = {r: b for b, r in modes[segments[-1]].held}
-    arriving = switches[segments[0]] if len(segments) == 2 else None
-    if arriving is not None and arriving.kind == "handover":
-        out[arriving.robot] = arriving.object
-    return out
-
-
-def hand_exclusions(switches: list[Switch | None], modes: list[Mode], segment: int) -> set[tuple[str, str]]:
-    """(robot, object) pairs whose hand may touch the object during segment j = `segment`
-    (from keyframe j to j+1): while held, while approached for a grasp or a handover, while left
-    after a release or a handover."""
-    out = {(r, b) for b, r in modes[segment].held}
-    ahead = switches[segment] if segment < len(switches) else None
-    if ahead is not None and ahead.taker is not None:
-        out.add((ahead.taker, ahead.object))
-    behind = switches[segment - 1] if segment >= 1 else None
-    if behind is not None and behind.leaver is not None:
-        out.add((behind.leaver, behind.object))
-    return out

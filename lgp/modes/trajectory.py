@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lgp.refinement.modes import Mode
+from lgp.modes.modes import Mode
 
 
 @dataclass
