@@ -21,7 +21,11 @@ def __getattr__(name: str) -> Any:
         from lgp.problem import load
 
         return load
-    if name in ("solve", "refine", "SolveOptions"):
+    if name == "refine":  # one skeleton: needs no search
+        from lgp.refinement.driver import refine
+
+        return refine
+    if name in ("solve", "SolveOptions"):
         from lgp import solver
 
         return getattr(solver, name)

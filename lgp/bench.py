@@ -18,25 +18,28 @@ COLUMNS = ("first_s", "best_s", "total_s", "keyframes_s", "path_s", "certificate
 
 
 def bench_problem(path: str, repeat: int, seed: int, top_k: int, budget: float, seeds: int = 1) -> dict[str, Any]:
-    """Medians over `repeat` solves by search for each of `seeds` seeds from `seed` (after one
-    warm-up solve), and the peak memory."""
+    """Medians over the certified ones of `repeat` solves by search for each of `seeds` seeds
+    from `seed` (after one warm-up solve), how many runs were certified, the first failure's
+    reason, and the peak memory."""
     import lgp
 
     problem = lgp.load(path)
     lgp.solve(problem, lgp.SolveOptions(seed=seed, top_k=top_k, budget_s=budget))  # warm caches: robots, imports
-    rows = []
+    rows, failures, runs = [], [], 0
     for s in range(seed, seed + seeds):
         options = lgp.SolveOptions(seed=s, top_k=top_k, budget_s=budget)
         for _ in range(repeat):
             t0 = time.perf_counter()
             result = lgp.solve(problem, options)
-            total = time.perf_counter() - t0
+            total, runs = time.perf_counter() - t0, runs + 1
             if result.best is None:
-                return {"problem": problem.name, "status": result.status, "reason": f"seed {s}: {result.reason}"}
-            rows.append(_row(result, total))
-    med = {k: statistics.median(r[k] for r in rows) for k in COLUMNS}
+                failures.append(f"seed {s}: {result.status}: {result.reason}")
+            else:
+                rows.append(_row(result, total))
     peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
-    return {"problem": problem.name, "status": "solved", "peak_mb": peak_mb} | med
+    out = {"problem": problem.name, "status": "solved" if rows else "failed", "solved": len(rows), "runs": runs,
+           "peak_mb": peak_mb, "reason": failures[0] if failures else ""}
+    return out | ({k: statistics.median(r[k] for r in rows) for k in COLUMNS} if rows else {})
 
 
 def _row(result, total: float) -> dict[str, float]:  # type: ignore[no-untyped-def]
@@ -51,9 +54,9 @@ def _row(result, total: float) -> dict[str, float]:  # type: ignore[no-untyped-d
 def run_bench(problems: list[str], repeat: int, seed: int, top_k: int = 1, budget: float = 60.0,
               seeds: int = 1) -> int:
     runs = f"{repeat}" if seeds == 1 else f"{repeat} x seeds {seed}..{seed + seeds - 1}"
-    print(f"{'problem':<20} {'first':>7} {'best':>7} {'keyframes':>9} {'path':>7} {'key+path':>8} {'iters':>8} "
-          f"{'cost':>7} {'certify':>7} {'tried':>5} {'kf-progs':>8} {'pruned':>6} {'peak MB':>7}"
-          f"   (median of {runs}; times in ms; top-k {top_k})")
+    print(f"{'problem':<20} {'solved':>6} {'first':>7} {'best':>7} {'keyframes':>9} {'path':>7} {'key+path':>8} "
+          f"{'iters':>8} {'cost':>7} {'certify':>7} {'tried':>5} {'kf-progs':>8} {'pruned':>6} {'peak MB':>7}"
+          f"   (median over the certified runs of {runs}; times in ms; top-k {top_k})")
     context = multiprocessing.get_context("spawn")
     for path in problems:
         with ProcessPoolExecutor(max_workers=1, mp_context=context) as pool:
@@ -63,10 +66,12 @@ def run_bench(problems: list[str], repeat: int, seed: int, top_k: int = 1, budge
 
 
 def _line(r: dict[str, Any]) -> str:
+    rate = f"{r['solved']}/{r['runs']}"
+    failed = f"\n{'':<20} first failure: {r['reason']}" if r["reason"] else ""
     if r["status"] != "solved":
-        return f"{r['problem']:<20} {r['status']}: {r['reason']}"
+        return f"{r['problem']:<20} {rate:>6} none certified{failed}"
     ms = {k: float(r[k]) * 1e3 for k in ("first_s", "best_s", "keyframes_s", "path_s", "certificate_s")}
-    return (f"{r['problem']:<20} {ms['first_s']:>7.0f} {ms['best_s']:>7.0f} {ms['keyframes_s']:>9.0f} "
+    return (f"{r['problem']:<20} {rate:>6} {ms['first_s']:>7.0f} {ms['best_s']:>7.0f} {ms['keyframes_s']:>9.0f} "
             f"{ms['path_s']:>7.0f} {ms['keyframes_s'] + ms['path_s']:>8.0f} {int(r['key_iter']):>3}/{int(r['path_iter']):<4} "
             f"{float(r['cost']):>7.4f} {ms['certificate_s']:>7.0f} {int(r['skeletons']):>5} "
-            f"{int(r['keyframe_programs']):>8} {int(r['pruned']):>6} {float(r['peak_mb']):>7.0f}")
+            f"{int(r['keyframe_programs']):>8} {int(r['pruned']):>6} {float(r['peak_mb']):>7.0f}{failed}")

@@ -12,59 +12,13 @@ import time
 from dataclasses import dataclass, field
 from typing import Any
 
-import numpy as np
-
-from lgp.errors import InputError
 from lgp.logic.skeletons import Skeleton
-from lgp.modes.modes import fluent_roles
-from lgp.modes.trajectory import Trajectory
 from lgp.problem import Problem
+from lgp.refinement.driver import Solution, check_start, decode, floating_goal, refine, refine_within
 from lgp.search.anytime import SearchOutcome, tree_search
 from lgp.search.options import SolveOptions
-from lgp.search.stages import Solution, decode, failed_keyframes, keyframe_bound, path_solution
 
-__all__ = ["Result", "Solution", "SolveOptions", "check_start", "decode", "refine", "solve"]
-
-
-def check_start(problem: Problem) -> None:
-    """Refuse a start that is not what s_0 says (seed Problem 2): InputError naming the scene."""
-    from lgp.verify.certificate import check_start as start_problems
-
-    switches, modes = problem.modes(Skeleton((), (problem.task.init,)))
-    world = problem.world
-    frames = {b.name: b.pose[None] for b in world.scene.objects}
-    traj = Trajectory(np.zeros(1), world.q_start()[None], frames, [0], modes)
-    problems = start_problems(world, problem.refinement, traj, problem.task.init, switches, problem.tolerances)
-    if problems:
-        raise InputError(problem.scene.path, "; ".join(problems), problem.line_of(problems[0]))
-
-
-def floating_goal(problem: Problem) -> str:
-    """Why the goal cannot hold geometrically because a support it names floats ('' if none does):
-    a region with no body's top face under it, or a height its body's top face does not have."""
-    from lgp.verify.supports import declared, floating
-
-    for atom in sorted(problem.task.goal.pos, key=str):
-        role = fluent_roles(problem.refinement, atom)
-        decl = declared(problem.scene, role.get("support", "")) if role.get("meaning") == "on" else None
-        why = floating(problem.scene, decl, problem.tolerances) if decl is not None else None
-        if why:
-            return f"the goal {atom} can never hold: {why}"
-    return ""
-
-
-def refine(problem: Problem, skeleton: Skeleton, options: SolveOptions | None = None) -> Solution:
-    """Keyframes, then path, then certificate, for one skeleton."""
-    options = options or SolveOptions()
-    check_start(problem)
-    return _refine(problem, skeleton, options, time.perf_counter() + options.budget_s)
-
-
-def _refine(problem: Problem, skeleton: Skeleton, options: SolveOptions, deadline: float) -> Solution:
-    bound = keyframe_bound(problem, skeleton, options, deadline=deadline)
-    if not bound.feasible:
-        return failed_keyframes(bound)
-    return path_solution(problem, bound, options, deadline)
+__all__ = ["Result", "Solution", "SolveOptions", "check_start", "decode", "floating_goal", "refine", "solve"]
 
 
 @dataclass
@@ -95,7 +49,7 @@ def solve(problem: Problem, options: SolveOptions | None = None, skeleton: Skele
         return Result(problem.name, "unreachable", "the goal is symbolically unreachable from the initial state",
                       None, [], {"total_s": time.perf_counter() - t0})
     if skeleton is not None:
-        sol = _refine(problem, skeleton, options, t0 + options.budget_s)
+        sol = refine_within(problem, skeleton, options, t0 + options.budget_s)
         out = SearchOutcome([sol] if sol.status == "solved" else [], [] if sol.status == "solved" else [sol])
         out.out_of_time = sol.status == "budget"
     else:

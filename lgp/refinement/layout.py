@@ -32,6 +32,7 @@ class Layout:
     actions: int
     steps: int
     substeps: int
+    extra: tuple[float, ...] = ()  # more check points, where along the path [points, fractional]
 
     @property
     def points(self) -> int:
@@ -58,4 +59,9 @@ class Layout:
         for s in range(1, self.substeps + 1):
             alpha = s / (self.substeps + 1)
             pts += [CheckPoint(i, alpha, (i // self.steps,)) for i in range(self.points - 1)]
+        uniform = {(c.index, round(c.alpha, 9)) for c in pts}
+        for t in self.extra:
+            i = min(int(t), self.points - 2)
+            if 0 < t - i < 1 and (i, round(t - i, 9)) not in uniform:
+                pts.append(CheckPoint(i, t - i, (i // self.steps,)))
         return pts

@@ -80,5 +80,49 @@ def named_rows(x: ca.MX, rows: Any, lbg: np.ndarray, ubg: np.ndarray, blocks: li
     for k, col in enumerate(cols.tolist()):
         full[col] = z[k]
     c_z = ca.Function("rows", [xs], [c])(full)
+    keep, lost = identities(c_z, z, lbg, ubg)
+    if not keep.all():
+        infeasible = infeasible + [f"{_block_of(blocks, i)}: {why}" for i, why in lost]
+        c_z, lbg, ubg, blocks = c_z[np.flatnonzero(keep).tolist()], lbg[keep], ubg[keep], _reblocked(blocks, keep)
     return NamedRows(ca.Function("named_rows", [z], [c_z]), cols, lbg, ubg, blocks, infeasible, direct=direct)
 
+
+#: random points at which a row's gradient must vanish to count as constant
+IDENTITY_SAMPLES = 3
+
+
+def identities(c: ca.SX, z: ca.SX, lbg: np.ndarray, ubg: np.ndarray) -> tuple[np.ndarray, list[tuple[int, str]]]:
+    """Rows that depend on z in form only (a planar arm's out-of-plane row: its gradient
+    vanishes at every point, e.g. sin² + cos² − 1): which rows to keep, and for the constant
+    ones outside their bounds, (row, why). IPOPT would count a constant equality as a degree of
+    freedom taken (Not_Enough_Degrees_Of_Freedom)."""
+    if c.shape[0] == 0 or z.shape[0] == 0:
+        return np.ones(c.shape[0], dtype=bool), []
+    fn = ca.Function("rows_and_jacobian", [z], [c, ca.jacobian(c, z)])
+    rng = np.random.default_rng(0)
+    flat = np.ones(c.shape[0], dtype=bool)
+    values = []
+    for _ in range(IDENTITY_SAMPLES):
+        v, j = fn(rng.uniform(-2.0, 2.0, z.shape[0]))
+        flat &= np.abs(np.array(ca.DM(j))).max(axis=1, initial=0.0) < 1e-10
+        values.append(np.array(v).ravel())
+    value = values[0]
+    lost = [(int(i), f"row is {value[i]:.4g} at every configuration, must be in [{lbg[i]:.4g}, {ubg[i]:.4g}]")
+            for i in np.flatnonzero(flat & ((value < lbg - 1e-6) | (value > ubg + 1e-6)))]
+    return ~flat, lost
+
+
+
+def _block_of(blocks: list[Block], row: int) -> str:
+    return next((b.name for b in blocks if b.start <= row < b.start + b.size), "row")
+
+
+def _reblocked(blocks: list[Block], keep: np.ndarray) -> list[Block]:
+    """The blocks of the rows kept, in order, without gaps."""
+    out, start = [], 0
+    for b in blocks:
+        n = int(keep[b.start:b.start + b.size].sum())
+        if n:
+            out.append(Block(b.name, start, n))
+            start += n
+    return out

@@ -16,9 +16,9 @@ from dataclasses import dataclass, field
 
 from lgp.logic.skeletons import Skeleton, search_space
 from lgp.problem import Problem
+from lgp.refinement.driver import Solution, failed_keyframes, path_solution
 from lgp.search.bounds import PrefixBounds
 from lgp.search.options import SolveOptions
-from lgp.search.stages import Solution, failed_keyframes, path_solution
 from lgp.search.tree import Frontier
 
 

@@ -15,8 +15,8 @@ import numpy as np
 from lgp.logic.skeletons import Skeleton
 from lgp.logic.strips import Action
 from lgp.problem import Problem
+from lgp.refinement.driver import KeyframeBound, keyframe_bound
 from lgp.search.options import SolveOptions
-from lgp.search.stages import KeyframeBound, keyframe_bound
 
 Prefix = tuple[Action, ...]
 

@@ -1,47 +1,27 @@
-"""Settings of refinement and search."""
+"""Settings of the search (and, inherited, of the refinement of each skeleton)."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
-from lgp.refinement.nlp import NlpOptions
+from lgp.refinement.options import AUTO_FLAT_VARIABLES, RefineOptions, path_hessian
 
-#: measured (lgp bench, 3 seeds): flat-distances is faster on paths of ≤ 549 variables (pick-place,
-#: wall, tower-3, ceiling), linear-distances twice as fast on tower-5's 1359
-AUTO_FLAT_VARIABLES = 1000
-
-
-def path_hessian(mode: str, variables: int) -> str:
-    """The Hessian mode of a path program of `variables` decision variables."""
-    if mode != "auto":
-        return mode
-    return "flat-distances" if variables <= AUTO_FLAT_VARIABLES else "linear-distances"
+__all__ = ["AUTO_FLAT_VARIABLES", "RefineOptions", "SolveOptions", "path_hessian"]
 
 
 @dataclass(frozen=True)
-class SolveOptions:
+class SolveOptions(RefineOptions):
     """`budget_s` [s] of wall time for the whole solve; `top_k` certified skeletons to find
     before stopping (ranked by path cost); `max_length` longest skeleton tried (None: the
     shortest plan's length + `extra_length`); `max_open` cap on open search nodes (memory);
-    `seed` of the warm-start noise."""
+    and the refinement's settings (RefineOptions: `seed` of the warm-start noise, ...)."""
 
     budget_s: float = 60.0
     top_k: int = 1
     max_length: int | None = None
     extra_length: int = 4
     max_open: int = 100_000
-    seed: int = 0
-    nlp: NlpOptions = field(default_factory=NlpOptions)
-    keyframe_hessian: str = "linear-distances"
     search_keyframe_iter: int = 150  # IPOPT iterations before the search calls a keyframe program infeasible
-    # distance rows of a path program: those within this of their margin at the warm start [m]
-    # (keyframe programs: lgp.refinement.program.ACTIVE_WINDOW); measured, 3 seeds: 0.03 m
-    # instead of 0.1 m cuts tower-3's path from 870-950 to 430-750 ms, the wall's 850-1180 to 490-590
-    path_window: float = 0.03
-    keyframe_attempts: int = 2  # IPOPT runs from different noise before a keyframe program counts as infeasible
     # when the search solves prefix keyframe programs: "on-failure" (of a complete skeleton's, at
     # the action it blames) or "every-node" (of every node before it is expanded, as in rai's MBTS)
     prefix_bounds: str = "on-failure"
-    # auto: flat-distances (cheapest per iteration) up to AUTO_FLAT_VARIABLES decision variables,
-    # linear-distances above (fewer iterations pay on long paths); the exact one costs seconds to build
-    path_hessian: str = "auto"

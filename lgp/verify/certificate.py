@@ -28,9 +28,12 @@ from lgp.verify.well_formed import well_formed
 
 @dataclass(frozen=True)
 class Check:
+    """One check; `at`: where along the path [points, fractional] it fails (collisions)."""
+
     name: str
     ok: bool
     detail: str
+    at: tuple[float, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -90,7 +93,7 @@ def collisions(world: World, traj: Trajectory, switches: list[Switch | None], to
               f"{tol.margin * 1e3:.1f} mm")
     if sw.open_steps:
         detail += f"; {sw.open_steps} steps between samples could not be settled"
-    return Check("collisions", sw.ok, detail)
+    return Check("collisions", sw.ok, detail, sw.at)
 
 
 def certify(world: World, refinement: Refinement, traj: Trajectory, states: list[State],

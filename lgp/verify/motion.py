@@ -32,6 +32,7 @@ class SweepResult:
     clearance: float  # smallest robot–obstacle distance [m]
     open_steps: int = 0  # steps between samples the bisection could not settle (then not ok)
     kinds: dict[str, float] | None = None  # smallest distance [m] per kind of pair ("robot–obstacle", ...)
+    at: tuple[float, ...] = ()  # where [path points, fractional] a pair penetrates by more than the tolerance
 
 
 def limits_ok(world: World, q: np.ndarray, tol: float = Tolerances().joint) -> tuple[bool, str]:
@@ -101,7 +102,7 @@ def sweep(world: World, traj: Trajectory, switches: list[Switch | None],
     ok = state.worst >= -contact_tol and not state.open_steps
     kinds = {KINDS[k]: float(v) for k, v in enumerate(state.kinds) if np.isfinite(v)}
     return SweepResult(bool(ok), float(state.worst), state.where, state.n, float(state.kinds[0]),
-                       state.open_steps, kinds)
+                       state.open_steps, kinds, tuple(sorted(state.at)))
 
 
 class _SweepState:
@@ -112,9 +113,12 @@ class _SweepState:
         self.worst, self.where, self.n, self.tol = np.inf, "", 0, tol
         self.kinds = np.full(len(KINDS), np.inf)
         self.bisected, self.open_steps = 0, 0
+        self.at: set[float] = set()
 
-    def record(self, world: World, p: Pair, d: float, where: str) -> None:
+    def record(self, world: World, p: Pair, d: float, where: str, at: float) -> None:
         self.n += 1
+        if d < -self.tol:
+            self.at.add(round(at, 6))
         k = kind_of(p)
         self.kinds[k] = min(self.kinds[k], d)
         if d < self.worst:
@@ -168,7 +172,7 @@ def _sweep_segment(world: World, traj: Trajectory, switches: list[Switch | None]
     motion = bound.body_rows(bodies, seg.holder, {b: seg.offset(b) for b in seg.holder})
     kind = np.array([kind_of(p) for p in seg.pairs])
     lower = np.full(len(seg.pairs), -np.inf)  # a lower bound on each pair's distance at the last sample
-    prev = traj.q[first]
+    prev, t_prev = traj.q[first], float(first)
     for i in range(first, last):
         steps = max(1, int(np.ceil(np.abs(traj.q[i + 1] - traj.q[i]).max() / resolution)))
         for s in range(steps + 1 if i == last - 1 else steps):
@@ -186,19 +190,20 @@ def _sweep_segment(world: World, traj: Trajectory, switches: list[Switch | None]
             for k in due.tolist():
                 p = seg.pairs[k]
                 lower[k] = d = seg.distance(p)
-                state.record(world, p, d, f"{i}+{s}/{steps}")
+                state.record(world, p, d, f"{i}+{s}/{steps}", i + s / steps)
                 if np.isfinite(before[k]) and (before[k] + d - m[k]) / 2 < -state.tol:
                     open_steps.append((p, before[k], d, m[k]))
             for p, d0, d1, mk in open_steps:
-                _bisect(seg, state, p, (prev, q, d0, d1, mk), f"{i}+{s}/{steps}")
-            prev = q
+                _bisect(seg, state, p, (prev, q, d0, d1, mk, t_prev, i + s / steps), f"{i}+{s}/{steps}")
+            prev, t_prev = q, i + s / steps
 
 
 def _bisect(seg: _Segment, state: _SweepState, p: Pair, step: tuple, where: str) -> None:
-    """Halve the step (q0, q1, d0, d1, m) until each part's lower bound is at least −tol."""
+    """Halve the step (q0, q1, d0, d1, m, t0, t1) until each part's lower bound is at least −tol
+    (t: where along the path [points])."""
     stack = [step]
     while stack:
-        q0, q1, d0, d1, m = stack.pop()
+        q0, q1, d0, d1, m, t0, t1 = stack.pop()
         if (d0 + d1 - m) / 2 >= -state.tol or m <= state.tol or not np.isfinite(m):
             continue
         if state.bisected >= BISECTION_LIMIT:
@@ -208,8 +213,9 @@ def _bisect(seg: _Segment, state: _SweepState, p: Pair, step: tuple, where: str)
         seg.poser.update(qm)
         dm = seg.distance(p)
         state.bisected += 1
-        state.record(seg.world, p, dm, f"{where} (between samples)")
-        stack += [(q0, qm, d0, dm, m / 2), (qm, q1, dm, d1, m / 2)]
+        tm = (t0 + t1) / 2
+        state.record(seg.world, p, dm, f"{where} (between samples)", tm)
+        stack += [(q0, qm, d0, dm, m / 2, t0, tm), (qm, q1, dm, d1, m / 2, tm, t1)]
 
 
 def _relative_poses(poser: Poser, traj: Trajectory, i: int, mode: Mode) -> dict[str, np.ndarray]:

@@ -181,11 +181,23 @@ def test_bench_prints_the_search_figures(tmp_path: Path) -> None:
                           capture_output=True, text=True, cwd=tmp_path, check=False, timeout=300)
     assert proc.returncode == 0, proc.stderr
     head, row = proc.stdout.splitlines()[:2]
-    for column in ("first", "best", "keyframes", "path", "tried", "kf-progs", "pruned", "peak MB", "seeds 0..1"):
+    for column in ("solved", "first", "best", "keyframes", "path", "tried", "kf-progs", "pruned", "peak MB",
+                   "seeds 0..1"):
         assert column in head
     cells = row.split()
-    assert cells[0] == "lab_blocked" and float(cells[1]) > 0 and float(cells[-1]) > 50  # ms, ..., MB
+    assert cells[0] == "lab_blocked" and cells[1] == "2/2" and float(cells[2]) > 0 and float(cells[-1]) > 50
     assert int(cells[-2]) >= 1  # the shortest skeleton is refuted and pruned
+
+
+def test_bench_counts_the_runs_that_fail(tmp_path: Path) -> None:
+    """A budget too small to refine anything: no run certified, and the first failure said."""
+    from lgp.bench import _line, bench_problem
+
+    r = bench_problem(str(BLOCKED), 1, 0, 1, 0.001, seeds=2)
+    assert (r["solved"], r["runs"], r["status"]) == (0, 2, "failed")
+    assert r["reason"].startswith("seed 0: budget")
+    line = _line(r)
+    assert "0/2 none certified" in line and "first failure: seed 0: budget" in line
 
 
 def test_every_node_bounds_prune_before_expanding_and_refine_each_prefix_once(blocked) -> None:  # type: ignore[no-untyped-def]

@@ -1,6 +1,8 @@
-"""The bounds of one skeleton, each an IPOPT solve: the keyframe program (all keyframes
-jointly, a lower bound on the path) and the full path warm-started from it, then the
-certificate. Every stage is a result that can be inspected, never an exception."""
+"""The refinement of one skeleton (`refine`), each stage an IPOPT solve: the keyframe program
+(all keyframes jointly, a lower bound on the path) and the full path warm-started from it,
+then the certificate (lgp.verify, which judges and imports nothing from here). Every stage is
+a result that can be inspected, never an exception. The tree search (lgp.search) calls the
+stages one by one; `refine` needs no search."""
 
 from __future__ import annotations
 
@@ -11,26 +13,76 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from lgp.errors import InputError
 from lgp.geometry.world import World
 from lgp.logic.skeletons import Skeleton
-from lgp.modes.modes import Mode, Switch
+from lgp.modes.modes import Mode, Switch, fluent_roles
 from lgp.modes.trajectory import Trajectory
 from lgp.problem import Problem
+from lgp.refinement.blame import action_violations
 from lgp.refinement.layout import Layout
 from lgp.refinement.named_rows import NamedRows
 from lgp.refinement.nlp import NlpResult, solve_program
+from lgp.refinement.options import RefineOptions, path_hessian
 from lgp.refinement.program import ACTIVE_WINDOW, Program, build_program, candidates, path_rows, skeleton_rows
-from lgp.search.blame import action_violations
-from lgp.search.options import SolveOptions, path_hessian
 from lgp.verify.certificate import Certificate, certify
 
 #: IPOPT statuses that mean the time ran out, not that the program is infeasible
 OUT_OF_TIME = ("Maximum_WallTime_Exceeded", "Maximum_CpuTime_Exceeded")
 #: check points per step of the repair solve, relative to the scene's
 REPAIR_SUBSTEPS = 3
+#: densifications of a path that fails only between its check points (lgp.refinement.layout)
+REPAIR_ROUNDS = 4
+#: the most a segment's motion planner may take [s]
+HOMOTOPY_TIME = 1.0
 #: noise [rad or m] on warm starts, and on a failed keyframe program's retries (measured on
 #: tower-5's keyframes: from 0.01 again, 2 of 3 retries stay in the infeasible basin; from 0.1, none)
 WARM_NOISE, RETRY_NOISE = 0.01, 0.1
+
+
+def check_start(problem: Problem) -> None:
+    """Refuse a start that is not what s_0 says (seed Problem 2): InputError naming the scene."""
+    from lgp.verify.certificate import check_start as start_problems
+
+    switches, modes = problem.modes(Skeleton((), (problem.task.init,)))
+    world = problem.world
+    frames = {b.name: b.pose[None] for b in world.scene.objects}
+    traj = Trajectory(np.zeros(1), world.q_start()[None], frames, [0], modes)
+    problems = start_problems(world, problem.refinement, traj, problem.task.init, switches, problem.tolerances)
+    if problems:
+        raise InputError(problem.scene.path, "; ".join(problems), problem.line_of(problems[0]))
+
+
+def floating_goal(problem: Problem) -> str:
+    """Why the goal cannot hold geometrically because a support it names floats ('' if none does):
+    a region with no body's top face under it, or a height its body's top face does not have."""
+    from lgp.verify.supports import declared, floating
+
+    for atom in sorted(problem.task.goal.pos, key=str):
+        role = fluent_roles(problem.refinement, atom)
+        decl = declared(problem.scene, role.get("support", "")) if role.get("meaning") == "on" else None
+        why = floating(problem.scene, decl, problem.tolerances) if decl is not None else None
+        if why:
+            return f"the goal {atom} can never hold: {why}"
+    return ""
+
+
+def refine(problem: Problem, skeleton: Skeleton, options: RefineOptions | None = None,
+           budget_s: float | None = None) -> Solution:
+    """Keyframes, then path, then certificate, for one skeleton, within `budget_s` [s] (the
+    options' `budget_s` if they have one, as lgp.SolveOptions do; else 60 s)."""
+    options = options or RefineOptions()
+    budget = budget_s if budget_s is not None else float(getattr(options, "budget_s", 60.0))
+    check_start(problem)
+    return refine_within(problem, skeleton, options, time.perf_counter() + budget)
+
+
+def refine_within(problem: Problem, skeleton: Skeleton, options: RefineOptions, deadline: float) -> Solution:
+    """`refine` until time.perf_counter() passes `deadline`, the start not checked again."""
+    bound = keyframe_bound(problem, skeleton, options, deadline=deadline)
+    if not bound.feasible:
+        return failed_keyframes(bound)
+    return path_solution(problem, bound, options, deadline)
 
 
 def failure_status(result: NlpResult) -> str:
@@ -66,6 +118,7 @@ class KeyframeBound:
     time_s: float
     blame: int | None = None
     named: NamedRows | None = field(default=None, repr=False)  # the skeleton's, for its path
+    frames: dict[str, np.ndarray] = field(default_factory=dict, repr=False)  # objects at the keyframes (T+1, 4, 4)
 
     @property
     def feasible(self) -> bool:
@@ -87,7 +140,7 @@ def skeleton_rng(skeleton: Skeleton, seed: int, attempt: int = 0) -> np.random.G
     return np.random.default_rng(key + [attempt] if attempt else key)
 
 
-def keyframe_bound(problem: Problem, skeleton: Skeleton, options: SolveOptions,
+def keyframe_bound(problem: Problem, skeleton: Skeleton, options: RefineOptions,
                    q0: np.ndarray | None = None, deadline: float | None = None) -> KeyframeBound:
     """Solve the keyframe program, warm-started from q0 (T+1, nq) or the start pose. IPOPT's
     "infeasible" is a local verdict: a program that fails is solved again from larger noise
@@ -110,35 +163,85 @@ def keyframe_bound(problem: Problem, skeleton: Skeleton, options: SolveOptions,
         if settled or (deadline is not None and time.perf_counter() >= deadline):
             break
     prog, res = best
-    bound = KeyframeBound(skeleton, res, prog.q_of(res.x), 0.0, named=named)
+    frames = decode(prog, res.x, modes).frames if res.success else {}
+    bound = KeyframeBound(skeleton, res, prog.q_of(res.x), 0.0, named=named, frames=frames)
     if not res.success and len(skeleton):
         bound.blame = int(np.argmax(action_violations(prog, res.x)))
     bound.time_s = time.perf_counter() - t0
     return bound
 
 
-def path_solution(problem: Problem, bound: KeyframeBound, options: SolveOptions,
+def path_solution(problem: Problem, bound: KeyframeBound, options: RefineOptions,
                   deadline: float | None = None) -> Solution:
     """The full path warm-started from feasible keyframes, then its certificate. A path whose
-    only fault is a collision between its check points (a corner cut) is solved once more
-    from itself with `REPAIR_SUBSTEPS` times the check points per step."""
+    only fault is a collision between its check points (a corner cut) is densified until it
+    is certified, the rounds or the time run out, or a round fails to solve: first with
+    `REPAIR_SUBSTEPS` times the check points per step, then with check points added where the
+    certificate found the cut (and around it), each round warm-started from the last."""
     skeleton = bound.skeleton
     sol = Solution(skeleton, "infeasible", stages={"keyframes": bound.result}, times={"keyframes_s": bound.time_s})
     t1 = time.perf_counter()
     world, opts = problem.world, problem.scene.options
-    x0 = _perturbed(world, _interpolate(bound.q, opts.steps), skeleton_rng(skeleton, options.seed + 1))
-    sol = _path(problem, sol, Layout(len(skeleton), opts.steps, opts.substeps), x0, options, deadline, t1,
-                named=bound.named)
-    in_time = deadline is None or time.perf_counter() < deadline
-    if in_time and sol.status == "uncertified" and [c.name for c in sol.certificate.failures()] == ["collisions"]:
-        dense = Layout(len(skeleton), opts.steps, (opts.substeps + 1) * REPAIR_SUBSTEPS - 1)
-        repaired = _path(problem, replace(sol, stages=dict(sol.stages)), dense, sol.stages["path"].x, options,
-                         deadline, t1, "path_dense", bound.named)
-        sol = repaired if repaired.status == "solved" else sol
+    start = _interpolate(bound.q, opts.steps)
+    if options.homotopy == "auto":
+        start = homotopy_start(problem, bound, start, options.seed, deadline)
+    x0 = _perturbed(world, start, skeleton_rng(skeleton, options.seed + 1))
+    layout = Layout(len(skeleton), opts.steps, opts.substeps)
+    sol = _path(problem, sol, layout, x0, options, deadline, t1, named=bound.named)
+    stage = "path"
+    for r in range(REPAIR_ROUNDS):
+        cuts = _corner_cuts(sol)
+        if not cuts or (deadline is not None and time.perf_counter() >= deadline):
+            break
+        layout = replace(layout, substeps=(opts.substeps + 1) * REPAIR_SUBSTEPS - 1) if r == 0 else \
+            replace(layout, extra=tuple(sorted(set(layout.extra) | _around(cuts, layout))))
+        x, stage = sol.stages[stage].x, "path_dense" if r == 0 else f"path_dense_{r + 1}"
+        repaired = _path(problem, replace(sol, stages=dict(sol.stages)), layout, x, options, deadline, t1, stage,
+                         bound.named)
+        if repaired.status not in ("solved", "uncertified"):
+            break
+        sol = repaired
     return sol
 
 
-def _path(problem: Problem, sol: Solution, layout: Layout, x0: np.ndarray, options: SolveOptions,
+def homotopy_start(problem: Problem, bound: KeyframeBound, start: np.ndarray, seed: int,
+                   deadline: float | None) -> np.ndarray:
+    """The straight warm start with every segment whose straight line collides replaced by a
+    collision-free path from OMPL (lgp.refinement.homotopy), where one is found in time."""
+    from lgp.refinement.contacts import hand_near
+    from lgp.refinement.homotopy import plan_segment, segment_collides
+
+    world, steps, margin = problem.world, problem.scene.options.steps, problem.scene.options.margin
+    switches, modes = problem.modes(bound.skeleton)
+    out = start.reshape(-1, world.nq).copy()
+    for j in range(len(bound.skeleton)):
+        frames = {b: f[j] for b, f in bound.frames.items()}
+        skip = hand_near(switches, modes, j, True, True)
+        q_a, q_b = bound.q[j], bound.q[j + 1]
+        if not segment_collides(world, modes[j], frames, q_a, q_b, steps, margin, skip):
+            continue
+        left = HOMOTOPY_TIME if deadline is None else min(HOMOTOPY_TIME, deadline - time.perf_counter())
+        path = plan_segment(world, modes[j], frames, q_a, q_b, steps, margin=margin, seed=seed + j,
+                            time_s=left, skip=skip) if left > 0 else None
+        if path is not None:
+            out[j * steps:(j + 1) * steps + 1] = path
+    return out.ravel()
+
+
+def _corner_cuts(sol: Solution) -> tuple[float, ...]:
+    """Where [path points] an uncertified path fails only by collisions between its check points."""
+    if sol.status != "uncertified" or [c.name for c in sol.certificate.failures()] != ["collisions"]:  # type: ignore
+        return ()
+    return sol.certificate.failures()[0].at  # type: ignore[union-attr]
+
+
+def _around(cuts: tuple[float, ...], layout: Layout) -> set[float]:
+    """Check points at each cut and half the check spacing either side of it."""
+    h = 0.5 / (layout.substeps + 1)
+    return {round(t + d, 4) for t in cuts for d in (-h, 0.0, h)}
+
+
+def _path(problem: Problem, sol: Solution, layout: Layout, x0: np.ndarray, options: RefineOptions,
           deadline: float | None, t1: float, stage: str = "path", named: NamedRows | None = None) -> Solution:
     switches, modes = problem.modes(sol.skeleton)
     hessian = path_hessian(options.path_hessian, layout.points * problem.world.nq)
@@ -163,7 +266,7 @@ def failed_keyframes(bound: KeyframeBound, reason: str | None = None) -> Solutio
 
 
 def _solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None],
-                 x0: np.ndarray, options: SolveOptions, hessian: str,
+                 x0: np.ndarray, options: RefineOptions, hessian: str,
                  deadline: float | None, named: NamedRows | None, window: float,
                  approach: NamedRows | None = None) -> tuple[Program, NlpResult]:
     """Solve with the distance rows within `window` [m] of their margin at the warm start; if
@@ -203,7 +306,7 @@ def _certified(problem: Problem, sol: Solution, prog: Program, res: NlpResult, m
 def decode(program: Program, x: np.ndarray, modes: list[Mode]) -> Trajectory:
     """Joint values and object frames at every path point of a solved program."""
     q = program.q_of(x)
-    outs = program.frames(x)
+    outs = program.frames(x) if program.objects else []
     outs = [outs] if len(program.objects) == 1 else outs
     frames = {}
     for name, cols in zip(program.objects, outs):

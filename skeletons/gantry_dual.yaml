@@ -1,0 +1,5 @@
+problem: gantry_dual
+skeleton:
+- [pick, g, b, left]
+- [place, g, b, green]
+- [accept-green, b]
