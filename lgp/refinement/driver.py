@@ -33,11 +33,15 @@ OUT_OF_TIME = ("Maximum_WallTime_Exceeded", "Maximum_CpuTime_Exceeded")
 REPAIR_SUBSTEPS = 3
 #: densifications of a path that fails only between its check points (lgp.refinement.layout)
 REPAIR_ROUNDS = 4
+#: cuts a densification round adds check points around
+MAX_CUTS = 24
 #: the most a segment's motion planner may take [s]
 HOMOTOPY_TIME = 1.0
 #: noise [rad or m] on warm starts, and on a failed keyframe program's retries (measured on
 #: tower-5's keyframes: from 0.01 again, 2 of 3 retries stay in the infeasible basin; from 0.1, none)
 WARM_NOISE, RETRY_NOISE = 0.01, 0.1
+#: random restarts stay this fraction of each joint's range away from its limits
+RESTART_SHRINK = 0.1
 
 
 def check_start(problem: Problem) -> None:
@@ -82,7 +86,7 @@ def refine_within(problem: Problem, skeleton: Skeleton, options: RefineOptions, 
     bound = keyframe_bound(problem, skeleton, options, deadline=deadline)
     if not bound.feasible:
         return failed_keyframes(bound)
-    return path_solution(problem, bound, options, deadline)
+    return refined_path(problem, bound, options, deadline)
 
 
 def failure_status(result: NlpResult) -> str:
@@ -141,10 +145,13 @@ def skeleton_rng(skeleton: Skeleton, seed: int, attempt: int = 0) -> np.random.G
 
 
 def keyframe_bound(problem: Problem, skeleton: Skeleton, options: RefineOptions,
-                   q0: np.ndarray | None = None, deadline: float | None = None) -> KeyframeBound:
+                   q0: np.ndarray | None = None, deadline: float | None = None,
+                   attempts: range | None = None) -> KeyframeBound:
     """Solve the keyframe program, warm-started from q0 (T+1, nq) or the start pose. IPOPT's
     "infeasible" is a local verdict: a program that fails is solved again from larger noise
-    (RETRY_NOISE; `options.keyframe_attempts` in all) before it counts as infeasible."""
+    (RETRY_NOISE; `options.keyframe_attempts` in all) before it counts as infeasible. Attempts
+    numbered from `options.keyframe_attempts` on (`attempts`) start from random configurations
+    in the joint box instead (`_restart`): other basins, for when a path fails."""
     t0 = time.perf_counter()
     world = problem.world
     switches, modes = problem.modes(skeleton)
@@ -152,9 +159,10 @@ def keyframe_bound(problem: Problem, skeleton: Skeleton, options: RefineOptions,
     q0 = np.tile(world.q_start(), (layout.points, 1)) if q0 is None else q0
     best: tuple[Program, NlpResult] | None = None
     named = skeleton_rows(world, modes, switches)
-    for attempt in range(max(1, options.keyframe_attempts)):
-        x0 = _perturbed(world, q0.ravel(), skeleton_rng(skeleton, options.seed, attempt),
-                        RETRY_NOISE if attempt else WARM_NOISE)
+    for attempt in attempts or range(max(1, options.keyframe_attempts)):
+        rng = skeleton_rng(skeleton, options.seed, attempt)
+        x0 = _restart(world, q0.ravel(), rng) if attempt >= options.keyframe_attempts else \
+            _perturbed(world, q0.ravel(), rng, RETRY_NOISE if attempt else WARM_NOISE)
         prog, res = _solve_stage(world, layout, modes, switches, x0, options, options.keyframe_hessian, deadline,
                                  named, ACTIVE_WINDOW)
         if best is None or res.success or res.status in OUT_OF_TIME or res.violation < best[1].violation:
@@ -171,11 +179,29 @@ def keyframe_bound(problem: Problem, skeleton: Skeleton, options: RefineOptions,
     return bound
 
 
+def refined_path(problem: Problem, bound: KeyframeBound, options: RefineOptions,
+                 deadline: float | None = None) -> Solution:
+    """The path of feasible keyframes; if it fails, the paths of other keyframe solutions,
+    from random restarts (`options.restarts` of them), until one is certified or time runs out."""
+    sol = path_solution(problem, bound, options, deadline)
+    tried = options.keyframe_attempts
+    for _ in range(options.restarts):
+        if sol.status in ("solved", "budget") or (deadline is not None and time.perf_counter() >= deadline):
+            break
+        other = keyframe_bound(problem, bound.skeleton, options, deadline=deadline, attempts=range(tried, tried + 1))
+        tried += 1
+        if other.feasible and np.abs(other.q - bound.q).max() > 1e-3:
+            alt = path_solution(problem, other, options, deadline)
+            sol = alt if alt.status == "solved" else sol
+    return sol
+
+
 def path_solution(problem: Problem, bound: KeyframeBound, options: RefineOptions,
                   deadline: float | None = None) -> Solution:
     """The full path warm-started from feasible keyframes, then its certificate. A path whose
     only fault is a collision between its check points (a corner cut) is densified until it
-    is certified, the rounds or the time run out, or a round fails to solve: first with
+    is certified, the rounds or the time run out, a round cuts no fewer corners than the one
+    before, or a round fails to solve: first with
     `REPAIR_SUBSTEPS` times the check points per step, then with check points added where the
     certificate found the cut (and around it), each round warm-started from the last."""
     skeleton = bound.skeleton
@@ -188,11 +214,12 @@ def path_solution(problem: Problem, bound: KeyframeBound, options: RefineOptions
     x0 = _perturbed(world, start, skeleton_rng(skeleton, options.seed + 1))
     layout = Layout(len(skeleton), opts.steps, opts.substeps)
     sol = _path(problem, sol, layout, x0, options, deadline, t1, named=bound.named)
-    stage = "path"
+    stage, before = "path", np.inf
     for r in range(REPAIR_ROUNDS):
         cuts = _corner_cuts(sol)
-        if not cuts or (deadline is not None and time.perf_counter() >= deadline):
-            break
+        if not cuts or len(cuts) >= before or (deadline is not None and time.perf_counter() >= deadline):
+            break  # certified, failing otherwise, no better than the round before, or out of time
+        before = len(cuts)
         layout = replace(layout, substeps=(opts.substeps + 1) * REPAIR_SUBSTEPS - 1) if r == 0 else \
             replace(layout, extra=tuple(sorted(set(layout.extra) | _around(cuts, layout))))
         x, stage = sol.stages[stage].x, "path_dense" if r == 0 else f"path_dense_{r + 1}"
@@ -236,9 +263,13 @@ def _corner_cuts(sol: Solution) -> tuple[float, ...]:
 
 
 def _around(cuts: tuple[float, ...], layout: Layout) -> set[float]:
-    """Check points at each cut and half the check spacing either side of it."""
+    """Check points at the cuts (at most MAX_CUTS of them, spread along the path: one per
+    quarter of the check spacing) and half the check spacing either side of each."""
     h = 0.5 / (layout.substeps + 1)
-    return {round(t + d, 4) for t in cuts for d in (-h, 0.0, h)}
+    cells = sorted({round(t / (h / 2)) * (h / 2) for t in cuts})
+    if len(cells) > MAX_CUTS:
+        cells = [cells[int(i)] for i in np.linspace(0, len(cells) - 1, MAX_CUTS)]
+    return {round(t + d, 4) for t in cells for d in (-h, 0.0, h)}
 
 
 def _path(problem: Problem, sol: Solution, layout: Layout, x0: np.ndarray, options: RefineOptions,
@@ -325,6 +356,19 @@ def _interpolate(keys: np.ndarray, steps: int) -> np.ndarray:
     for a, b in itertools.pairwise(keys):
         pts += [a + (b - a) * s / steps for s in range(1, steps + 1)]
     return np.concatenate(pts)
+
+
+def _restart(world: World, x: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    """q_0 kept, every later point uniform in the joint box shrunk by RESTART_SHRINK from its
+    limits (infinite limits: the start ± π)."""
+    lo, hi = world.limits()
+    q_start = world.q_start()
+    lo, hi = np.where(np.isfinite(lo), lo, q_start - np.pi), np.where(np.isfinite(hi), hi, q_start + np.pi)
+    mid, half = (lo + hi) / 2, (hi - lo) / 2 * (1 - RESTART_SHRINK)
+    points = x.size // world.nq
+    out = rng.uniform(mid - half, mid + half, size=(points, world.nq))
+    out[0] = x[: world.nq]
+    return out.ravel()
 
 
 def _perturbed(world: World, x: np.ndarray, rng: np.random.Generator, scale: float = WARM_NOISE) -> np.ndarray:

@@ -57,6 +57,8 @@ RESOLUTION = 0.01
 PAD = 1e-3
 #: straight-line check of `segment_collides`: no coordinate moves more than this between samples
 STRAIGHT_RESOLUTION = 0.01
+#: vertex-reduction attempts of OMPL's path simplifier (the path program smooths the rest)
+SIMPLIFY_STEPS = 50
 _FAILED = 1e100  # |d| beyond this is coal's failure value (-DBL_MAX), not a distance
 
 
@@ -449,8 +451,10 @@ def _rrt_connect(check: SegmentValidity, goal: np.ndarray, time_s: float, seed: 
     ss.solve(float(time_s))
     if not ss.haveExactSolutionPath():
         return None
-    ss.simplifySolution()  # to convergence (no time limit: deterministic)
     path = ss.getSolutionPath()
+    simplifier = og.PathSimplifier(si)  # a bounded number of steps, no time limit: deterministic and cheap
+    simplifier.reduceVertices(path, SIMPLIFY_STEPS)
+    simplifier.collapseCloseVertices(path, SIMPLIFY_STEPS)
     if path.getStateCount() <= count:
         path.interpolate(count)
     return np.array([[path.getState(k)[i] for i in range(n)] for k in range(path.getStateCount())])

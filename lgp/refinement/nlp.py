@@ -12,7 +12,12 @@ from lgp.refinement.callbacks import MatrixFunction
 from lgp.refinement.program import Program
 
 #: IPOPT stops short of optimality whose last iterate is still a solution if it is feasible
-FEASIBLE_STOPS = ("Maximum_Iterations_Exceeded", "Solved_To_Acceptable_Level")
+#: (a restoration phase that fails from a feasible point: seen on the seed lab, 2e-12 from feasible)
+FEASIBLE_STOPS = ("Maximum_Iterations_Exceeded", "Solved_To_Acceptable_Level", "Restoration_Failed")
+#: the violation [m or rad] up to which such a stop still counts as a solution: far below the
+#: certificate's tolerances (0.5 mm), which judge the result anyway; measured, the handover's
+#: paths stop at their iteration limit 2-3e-5 from feasible
+STOP_VIOLATION = 1e-4
 
 
 @dataclass(frozen=True)
@@ -79,7 +84,8 @@ def solve_program(program: Program, options: NlpOptions = NlpOptions()) -> NlpRe
         stats["return_status"] = "Maximum_WallTime_Exceeded"
     x = np.array(out["x"]).ravel()
     viol, worst = violation(program, np.array(out["g"]).ravel())
-    ok = (bool(stats["success"]) or stats["return_status"] in FEASIBLE_STOPS) and viol <= 10 * options.constr_tol
+    ok = (bool(stats["success"]) and viol <= 10 * options.constr_tol) or \
+        (stats["return_status"] in FEASIBLE_STOPS and viol <= max(STOP_VIOLATION, 10 * options.constr_tol))
     return NlpResult(ok, str(stats["return_status"]), int(stats["iter_count"]), float(out["f"]),
                      viol, worst, time.perf_counter() - t0, x)
 

@@ -38,3 +38,5 @@ class RefineOptions:
     # a segment whose straight line collides replaced by OMPL's path around the obstacles
     # (lgp.refinement.homotopy); "off" = straight lines only
     homotopy: str = "auto"
+    # keyframe solutions from random restarts tried when the path of the first fails
+    restarts: int = 1

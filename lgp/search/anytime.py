@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 from lgp.logic.skeletons import Skeleton, search_space
 from lgp.problem import Problem
-from lgp.refinement.driver import Solution, failed_keyframes, path_solution
+from lgp.refinement.driver import Solution, failed_keyframes, refined_path
 from lgp.search.bounds import PrefixBounds
 from lgp.search.options import SolveOptions
 from lgp.search.tree import Frontier
@@ -60,7 +60,7 @@ def tree_search(problem: Problem, options: SolveOptions, t0: float) -> SearchOut
     space = search_space(problem.task)
     root_h = space.bound(space.root)
     longest = options.max_length if options.max_length is not None else (root_h or 0) + options.extra_length
-    frontier = Frontier(space, longest, options.max_open)
+    frontier = Frontier(space, longest, options.max_open, options.round_trips)
     bounds = PrefixBounds(problem, options, deadline)
     out = SearchOutcome(stats=SearchStats(max_length=longest))
     while len(out.solved) < options.top_k:
@@ -92,7 +92,7 @@ def _evaluate(problem: Problem, bounds: PrefixBounds, skeleton: Skeleton, option
     """Keyframes of the whole skeleton; if infeasible, the prefix it blames; else the path."""
     bound = bounds.keyframes(skeleton)
     if bound.feasible:
-        return path_solution(problem, bound, options, deadline)
+        return refined_path(problem, bound, options, deadline)
     reason, i = bound.reason(), bound.blame
     if not bound.out_of_time and i is not None and i < len(skeleton) - 1:
         prefix = bounds.keyframes(Skeleton(skeleton.actions[: i + 1], skeleton.states[: i + 2]))

@@ -25,3 +25,6 @@ class SolveOptions(RefineOptions):
     # when the search solves prefix keyframe programs: "on-failure" (of a complete skeleton's, at
     # the action it blames) or "every-node" (of every node before it is expanded, as in rai's MBTS)
     prefix_bounds: str = "on-failure"
+    # prefixes may return to the state two actions back this often (lgp.search.tree): re-placing
+    # an object inside its own region, which changes no fluent but can free space
+    round_trips: int = 1

@@ -2,6 +2,13 @@
 best-first by f = g + h (g = actions so far, h = exact goal distance from the state graph),
 ties broken deeper first, then in the order the actions were generated: deterministic.
 
+One loop is allowed, `round_trips` times per prefix: two actions that lead back to the state
+before them (pick(b, s) ; place(b, s)). It changes no fluent but may move b geometrically
+inside its region, freeing space (a block moved aside within the goal region); the prefix
+is loop-free again from there on (states before the trip may recur: the geometry differs).
+Each trip costs two actions and the length limit holds, so the tree stays finite, and such
+prefixes come after the plain ones of equal promise.
+
 A node whose state satisfies the goal is a leaf (a complete skeleton). The open list is
 capped: past `max_open` nodes the worst are dropped and the drop is counted, so memory
 stays bounded on domains whose trees explode.
@@ -25,6 +32,8 @@ class Node:
     actions: tuple[Action, ...]
     path: tuple[Hashable, ...]
     h: int
+    trips: int = 0  # round trips (two actions back to the state before them) in the prefix
+    since: int = 0  # the path is loop-free from this index on (the state the last trip returned to)
 
     @property
     def f(self) -> int:
@@ -42,6 +51,7 @@ class Frontier:
     space: SearchSpace
     max_length: int
     max_open: int
+    round_trips: int = 0
     dropped: int = 0
     peak: int = 0
     _heap: list = field(default_factory=list)
@@ -68,9 +78,13 @@ class Frontier:
         """Push the children of node that can still reach the goal within max_length."""
         for a, child in self.space.expand(node.path[-1]):
             h = self.space.bound(child)
-            if h is None or child in node.path or len(node.actions) + 1 + h > self.max_length:
+            if h is None or len(node.actions) + 1 + h > self.max_length:
                 continue
-            self.push(Node(node.actions + (a,), node.path + (child,), h))
+            trip = child in node.path[node.since:]
+            if trip and not (len(node.path) >= 2 and child == node.path[-2] and node.trips < self.round_trips):
+                continue
+            since = len(node.path) if trip else node.since
+            self.push(Node(node.actions + (a,), node.path + (child,), h, node.trips + trip, since))
 
     def skeleton(self, node: Node) -> Skeleton:
         return Skeleton(node.actions, tuple(map(self.space.state, node.path)))

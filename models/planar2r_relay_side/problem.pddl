@@ -1,4 +1,5 @@
-; As planar2r_relay, the token grasped from the side by a parallel gripper. The token goes from pad_a (right of the arm) to pad_c (left of it); pad_b in front may relay it.
+; As planar2r_relay, the token gripped from the side by a parallel gripper: it goes from pad_a
+; (right of the arm) to pad_c (left of it); pad_b in front may relay it.
 (define (problem planar2r-relay-side)
   (:domain pads)
   (:objects arm - robot token - token pad_a pad_b pad_c - pad)

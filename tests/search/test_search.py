@@ -21,9 +21,9 @@ TINY = ROOT / "models" / "tiny"
 BLOCKED = Path(__file__).resolve().parent / "data" / "lab_blocked"
 
 
-def leaves(task, max_length: int, max_open: int = 10_000) -> list[str]:  # type: ignore[no-untyped-def]
+def leaves(task, max_length: int, max_open: int = 10_000, round_trips: int = 0) -> list[str]:  # type: ignore
     """The complete skeletons in the order the frontier pops them."""
-    frontier = Frontier(search_space(task), max_length, max_open)
+    frontier = Frontier(search_space(task), max_length, max_open, round_trips)
     out = []
     while (node := frontier.pop()) is not None:
         if node.is_leaf:
@@ -55,6 +55,17 @@ def test_lab_has_one_leaf_and_a_too_short_limit_none() -> None:
     assert leaves(task, 1) == []
 
 
+def test_one_round_trip_re_places_an_object_in_its_own_region() -> None:
+    """With one round trip allowed, the lab's box may be picked and put back on the table (a
+    move inside the region that changes no fluent) before it goes to the shelf; never twice,
+    and the plain skeleton still comes first."""
+    task = load_task(TINY / "lab" / "domain.pddl", TINY / "lab" / "problem.pddl")
+    found = leaves(task, 6, round_trips=1)
+    assert found == ["pick(r,box,table) ; place(r,box,shelf)",
+                     "pick(r,box,table) ; place(r,box,table) ; pick(r,box,table) ; place(r,box,shelf)"]
+    assert leaves(task, 8, round_trips=1) == found  # a second round trip is not allowed
+
+
 def test_the_open_list_cap_drops_the_worst_nodes_and_counts_them() -> None:
     task = load_task(TINY / "blocks" / "domain.pddl", TINY / "blocks" / "problem4.pddl")
     frontier = Frontier(search_space(task), 10, max_open=5)
@@ -76,7 +87,9 @@ def ranked(blocked):  # type: ignore[no-untyped-def]
     from lgp.solver import check_start
 
     check_start(blocked)
-    return tree_search(blocked, lgp.SolveOptions(top_k=3), time.perf_counter())
+    # without round trips (tested on their own above): their re-placements would be more
+    # skeletons to rank, found before the pruned subtree's nodes come up to be skipped
+    return tree_search(blocked, lgp.SolveOptions(top_k=3, round_trips=0), time.perf_counter())
 
 
 def test_an_infeasible_prefix_is_refined_once_and_nothing_below_it_ever(ranked) -> None:  # type: ignore[no-untyped-def]

@@ -97,7 +97,8 @@ def test_skipping_pairs_keeps_the_exact_minimum(monkeypatch, panda_world) -> Non
     # an infinite motion bound: every pair at every sample, and no bisection (it cannot settle anything)
     monkeypatch.setattr(BodyMotion, "__call__", lambda self, dq: np.full(self.scale.shape, np.inf))
     full = motion.sweep(problem.world, sol.trajectory, switches)
-    assert fast.worst <= full.worst and fast.clearance <= full.clearance
+    # coal's GJK answers the same query to within a few 1e-7 m, depending on its warm start
+    assert fast.worst <= full.worst + 1e-6 and fast.clearance <= full.clearance + 1e-6
     if "between samples" not in fast.where:
         assert (fast.worst, fast.where) == (full.worst, full.where)
     assert fast.samples < full.samples / 2

@@ -1,0 +1,35 @@
+"""Keyframe multi-start: a restart from a random configuration in the joint box is another
+sample of R(s_1) × … × R(s_T), deterministic given the seed, within the limits."""
+
+from __future__ import annotations
+
+import numpy as np
+
+import lgp
+from lgp.refinement.driver import _restart, keyframe_bound, skeleton_rng
+from lgp.refinement.options import RefineOptions
+
+MODELS = "models"
+
+
+def test_restarts_are_seeded_and_within_the_limits() -> None:
+    world = lgp.load(f"{MODELS}/panda_pick_place").world
+    x = np.tile(world.q_start(), 3)
+    a = _restart(world, x, np.random.default_rng(1)).reshape(3, -1)
+    b = _restart(world, x, np.random.default_rng(1)).reshape(3, -1)
+    lo, hi = world.limits()
+    assert np.array_equal(a, b) and np.array_equal(a[0], world.q_start())
+    assert (a[1:] >= lo).all() and (a[1:] <= hi).all() and np.abs(a[1] - a[2]).max() > 0.1
+
+
+def test_a_restart_finds_other_feasible_keyframes() -> None:
+    problem = lgp.load(f"{MODELS}/panda_pick_place")
+    skeleton = lgp.read_skeleton("skeletons/panda_pick_place.yaml", problem)
+    opts = RefineOptions()
+    first = keyframe_bound(problem, skeleton, opts)
+    again = keyframe_bound(problem, skeleton, opts, attempts=range(2, 3))
+    same = keyframe_bound(problem, skeleton, opts, attempts=range(2, 3))
+    assert first.feasible and again.feasible
+    assert np.abs(again.q - first.q).max() > 1e-3  # another basin
+    assert np.allclose(again.q, same.q)  # deterministic
+    assert skeleton_rng(skeleton, 0, 2).integers(1 << 30) == skeleton_rng(skeleton, 0, 2).integers(1 << 30)
