@@ -66,7 +66,8 @@ def _remove_same_or_adjacent(model, geom) -> None:  # type: ignore[no-untyped-de
     import pinocchio as pin
 
     objs = geom.geometryObjects
-    for cp in list(geom.collisionPairs):
-        ja, jb = objs[cp.first].parentJoint, objs[cp.second].parentJoint
+    # copied out first: Pinocchio hands back references into its vector, which removing shifts
+    for a, b in [(cp.first, cp.second) for cp in geom.collisionPairs]:
+        ja, jb = objs[a].parentJoint, objs[b].parentJoint
         if ja == jb or model.parents[ja] == jb or model.parents[jb] == ja:
-            geom.removeCollisionPair(pin.CollisionPair(cp.first, cp.second))
+            geom.removeCollisionPair(pin.CollisionPair(a, b))

@@ -4,6 +4,11 @@ The path point just before a grasp keyframe k is the grasp pose backed off along
 gripper's approach axis z_g (pre-grasp), by between MIN_DISTANCE and the grasp kind's
 declared distance d, and the point just after a release keyframe likewise (post-release), so
 that the hand comes in and leaves along z_g instead of sweeping sideways through the object.
+An object is set straight down before its release (the point before is the release pose
+raised along the world's z, `up`), so it does not clip what stands beside its place. (A
+straight lift after a grasp was tried too: it made tower-3's path infeasible on one seed of
+three, where b3 sits near the workspace's edge.) No joint moves more than MAX_JOINT_STEP on
+these steps.
 For robot r, at that point i, with (R, p) the gripper pose and Δ = R_kᵀ (p_i − p_k):
 
     Δ_x = Δ_y = 0 [m],   −Δ_z ∈ [min(MIN_DISTANCE, d), d] [m],
@@ -33,6 +38,10 @@ ANGLE = 0.02
 MIN_STEPS = 3
 #: the shortest approach the path may take [m]
 MIN_DISTANCE = 0.01
+#: the most any joint may move on an approach step [rad or m]: a few centimetres of straight
+#: motion stay on one IK branch (measured: a tower-4 retreat that jumped branches in one step,
+#: joint 5 by 1.5 rad, swept a finger through the box it had just released)
+MAX_JOINT_STEP = 0.5
 
 
 @dataclass(frozen=True)
@@ -46,6 +55,7 @@ class Approach:
     point: int
     keyframe: int
     distance: float | None
+    up: bool = False  # backed off along the world's z axis instead of the gripper's
 
 
 def approaches(layout: Layout, modes: list[Mode], switches: list[Switch | None],
@@ -65,9 +75,12 @@ def approaches(layout: Layout, modes: list[Mode], switches: list[Switch | None],
             if sw.kind == "handover":
                 out.append(Approach(f"k{k}.{sw.action}.giver_still", sw.robot, key - 1, key, None))
         d_out = distance.get(modes[k - 1].grasp(sw.object), 0.0)
-        if sw.leaver is not None and d_out > 0 and key + 1 < layout.points:
-            out.append(Approach(f"k{k}.{sw.action}.post_release", sw.leaver, key + 1, key, d_out))
-            if sw.kind == "handover" and sw.to is not None:
+        if sw.leaver is not None and d_out > 0:
+            if sw.kind == "release":  # set it straight down onto its support
+                out.append(Approach(f"k{k}.{sw.action}.set_down", sw.leaver, key - 1, key, d_out, up=True))
+            if key + 1 < layout.points:
+                out.append(Approach(f"k{k}.{sw.action}.post_release", sw.leaver, key + 1, key, d_out))
+            if sw.kind == "handover" and sw.to is not None and key + 1 < layout.points:
                 out.append(Approach(f"k{k}.{sw.action}.receiver_still", sw.to, key + 1, key, None))
     return out
 
@@ -82,7 +95,9 @@ def approach_rows(a: Approach, column_at: Any, joints_at: Any) -> list[tuple[str
     r_k, p_k = pose_from_column(column_at(a.robot, a.keyframe))
     turn = r_k.T @ r_i - r_i.T @ r_k
     vee = 0.5 * ca.vertcat(turn[2, 1], turn[0, 2], turn[1, 0])
-    delta = r_k.T @ (p_i - p_k)
+    delta = (p_i - p_k) if a.up else -(r_k.T @ (p_i - p_k))  # along +z of the world, or −z_g
+    dq = joints_at(a.robot, a.point) - joints_at(a.robot, a.keyframe)
     return [(f"{a.name}.axis", delta[:2], np.zeros(2), np.zeros(2)),
-            (f"{a.name}.back", -delta[2], np.array([min(MIN_DISTANCE, a.distance)]), np.array([a.distance])),
-            (f"{a.name}.turn", vee, np.full(3, -ANGLE), np.full(3, ANGLE))]
+            (f"{a.name}.back", delta[2], np.array([min(MIN_DISTANCE, a.distance)]), np.array([a.distance])),
+            (f"{a.name}.turn", vee, np.full(3, -ANGLE), np.full(3, ANGLE)),
+            (f"{a.name}.joints", dq, np.full(dq.shape[0], -MAX_JOINT_STEP), np.full(dq.shape[0], MAX_JOINT_STEP))]

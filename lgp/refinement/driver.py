@@ -203,7 +203,8 @@ def path_solution(problem: Problem, bound: KeyframeBound, options: RefineOptions
     is certified, the rounds or the time run out, a round cuts no fewer corners than the one
     before, or a round fails to solve: first with
     `REPAIR_SUBSTEPS` times the check points per step, then with check points added where the
-    certificate found the cut (and around it), each round warm-started from the last."""
+    certificate found the cut (and around it), each round warm-started from the last (the
+    first, if it fails from the path that cut through, from the path's own warm start)."""
     skeleton = bound.skeleton
     sol = Solution(skeleton, "infeasible", stages={"keyframes": bound.result}, times={"keyframes_s": bound.time_s})
     t1 = time.perf_counter()
@@ -225,6 +226,10 @@ def path_solution(problem: Problem, bound: KeyframeBound, options: RefineOptions
         x, stage = sol.stages[stage].x, "path_dense" if r == 0 else f"path_dense_{r + 1}"
         repaired = _path(problem, replace(sol, stages=dict(sol.stages)), layout, x, options, deadline, t1, stage,
                          bound.named)
+        if repaired.status == "infeasible" and r == 0:  # stuck where it cut through: from the warm start instead
+            stage = "path_dense_from_start"
+            repaired = _path(problem, replace(sol, stages=dict(sol.stages)), layout, x0, options, deadline, t1,
+                             stage, bound.named)
         if repaired.status not in ("solved", "uncertified"):
             break
         sol = repaired

@@ -55,9 +55,11 @@ def grasp_residuals(kind: str, r_rel: Any, p_rel: Any, obj: Body, hand: Hand) ->
 
     point: the gripper point on the object's vertical axis, inside it.
     top:   gripper z down along −z_b, its frame `depth` below the top face on the axis,
-           fingers (closing along y_g) across the x or the y faces, whichever fit.
-    side:  gripper z horizontal along a face normal, x_g vertical, frame at the centre height
-           `depth` inside the face; fingers across the horizontal faces.
+           fingers (closing along y_g) across the x or the y faces, whichever fit (a round
+           body: at any angle).
+    side:  gripper z horizontal along a face normal (a round body: any horizontal
+           direction), x_g vertical, frame at the centre height `depth` inside the face;
+           fingers across the horizontal faces.
     """
     cat = _cat(p_rel)
     if kind == "point":
@@ -67,18 +69,18 @@ def grasp_residuals(kind: str, r_rel: Any, p_rel: Any, obj: Body, hand: Hand) ->
     if kind == "top":
         h = obj.half_height()
         offset = 0.0 if hand.depth is None else h - hand.depth
+        fingers = _fit_rows(cat, r_rel[0, 1], sx, sy, hand.max_open) if _round(obj) else \
+            _finger_rows(cat, r_rel[0, 1], r_rel[1, 1], sx, sy, hand.max_open)  # a round body: any angle
         return [("grasp_down", cat(r_rel[0, 2], r_rel[1, 2], r_rel[2, 2]), np.array([0, 0, -np.inf]), np.array([0, 0, -0.5])),
-                ("grasp_at", p_rel - _vec(cat, 0.0, 0.0, offset), np.zeros(3), np.zeros(3))] + \
-            _finger_rows(cat, r_rel[0, 1], r_rel[1, 1], sx, sy, hand.max_open)
+                ("grasp_at", p_rel - _vec(cat, 0.0, 0.0, offset), np.zeros(3), np.zeros(3))] + fingers
     a0, a1 = r_rel[0, 2], r_rel[1, 2]  # approach direction z_g in the object frame
     half = a0 * a0 * sx / 2 + a1 * a1 * sy / 2
     inside = 0.0 if hand.depth is None else half - hand.depth
     # the fingers close across the narrower horizontal extent: approach along the wider one
     face = a0 * a1 if sx == sy else (a0 if sx < sy else a1)
-    return [("grasp_level", cat(r_rel[2, 2], r_rel[2, 1]), np.zeros(2), np.zeros(2)),
-            ("grasp_face", cat(face), np.zeros(1), np.zeros(1)),
-            ("grasp_at", p_rel + inside * r_rel[:, 2], np.zeros(3), np.zeros(3))] + \
-        _fit_rows(cat, a0, sx, sy, hand.max_open)
+    faces = [] if _round(obj) else [("grasp_face", cat(face), np.zeros(1), np.zeros(1))]  # round: any azimuth
+    return [("grasp_level", cat(r_rel[2, 2], r_rel[2, 1]), np.zeros(2), np.zeros(2))] + faces + \
+        [("grasp_at", p_rel + inside * r_rel[:, 2], np.zeros(3), np.zeros(3))] + _fit_rows(cat, a0, sx, sy, hand.max_open)
 
 
 def grip_width(obj: Body) -> float:
@@ -100,6 +102,12 @@ def _finger_rows(cat: Any, yx: Any, yy: Any, sx: float, sy: float, max_open: flo
         return [("grasp_faces", cat(yx * yy), np.zeros(1), np.zeros(1))] + _fit_rows(cat, yx, sx, sy, max_open)
     along_x = sx < sy  # closing along x_b: y_g ⟂ y_b
     return [("grasp_faces", cat(yy if along_x else yx), np.zeros(1), np.zeros(1))] + _fit_rows(cat, yx, sx, sy, max_open)
+
+
+def _round(obj: Body) -> bool:
+    """A body round about its vertical axis (a cylinder or capsule standing, a sphere): it can
+    be grasped at any angle about that axis."""
+    return obj.shape in ("cylinder", "capsule", "sphere")
 
 
 def _extents(obj: Body) -> tuple[float, float]:

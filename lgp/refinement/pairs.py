@@ -6,7 +6,9 @@ Rules of the trajectory program (the certificate has its own, lgp.verify):
   the object it approaches or has just released (`near`, lgp.refinement.contacts);
 - self-collision pairs of a robot (SRDF) keep 0;
 - an object never collides with what it rests on; it keeps `margin` from obstacles while
-  held, but only 0 from bodies that serve as supports (it must come down onto them);
+  held, but only 0 from bodies that serve as supports (it must come down onto them); a held
+  object keeps `margin` from other objects too, but only 0 on the step that lifts it off
+  after its grasp and on the step that sets it down before its release (`settling`);
 - two static bodies (obstacles, resting objects) are checked once per mode, at its keyframe.
 """
 
@@ -37,15 +39,30 @@ def segment_pairs(world: World, switches: list[Switch | None], modes: list[Mode]
     """Every pair that must keep apart in segment j = `segment` (mode m_j), in a deterministic
     order, on its last step (`ahead`) or its first (`behind`) or elsewhere (lgp.refinement.contacts)."""
     return mode_pairs(world, modes[segment], hand_free(switches, modes, segment), margin,
-                      hand_near(switches, modes, segment, ahead, behind))
+                      hand_near(switches, modes, segment, ahead, behind), settling(switches, segment, ahead, behind))
+
+
+def settling(switches: list[Switch | None], segment: int, ahead: bool, behind: bool) -> set[str]:
+    """Objects lifted off on the first step of segment j (`behind`: grasped at keyframe j) or set
+    down on its last step (`ahead`: released at keyframe j+1)."""
+    out = set()
+    nxt = switches[segment] if ahead and segment < len(switches) else None
+    if nxt is not None and nxt.kind == "release":
+        out.add(nxt.object)
+    prev = switches[segment - 1] if behind and segment >= 1 else None
+    if prev is not None and prev.kind == "grasp":
+        out.add(prev.object)
+    return out
 
 
 def mode_pairs(world: World, mode: Mode, held: set[tuple[str, str]], margin: float,
-               near: set[tuple[str, str]] = frozenset()) -> list[Pair]:  # type: ignore[assignment]
+               near: set[tuple[str, str]] = frozenset(),  # type: ignore[assignment]
+               settle: set[str] = frozenset()) -> list[Pair]:  # type: ignore[assignment]
     """Every pair that must keep apart in `mode`, in a deterministic order; hands holding an
-    object (`held`) are free against it, hands near one (`near`) keep margin 0 from it."""
+    object (`held`) are free against it, hands near one (`near`) keep margin 0 from it, held
+    objects being set down or lifted off (`settle`) keep 0 from other objects."""
     pairs = _robot_pairs(world, held, near, margin)
-    pairs += _object_pairs(world, mode, margin)
+    pairs += _object_pairs(world, mode, margin, settle)
     return pairs
 
 
@@ -66,7 +83,7 @@ def _robot_pairs(world: World, held: set[tuple[str, str]], near: set[tuple[str, 
     return pairs
 
 
-def _object_pairs(world: World, mode: Mode, margin: float) -> list[Pair]:
+def _object_pairs(world: World, mode: Mode, margin: float, settle: set[str]) -> list[Pair]:
     supports = {world.body_of_support(s.name) for s in world.scene.supports} - {None}
     objects = [b.name for b in world.scene.objects]
     pairs: list[Pair] = []
@@ -81,7 +98,9 @@ def _object_pairs(world: World, mode: Mode, margin: float) -> list[Pair]:
         for c in objects[i + 1:]:
             if _rests_on(world, mode, b, c) or _rests_on(world, mode, c, b):
                 continue
-            pairs.append(Pair(("object", b), ("object", c), 0.0, mode.is_held(b) or mode.is_held(c)))
+            held = [x for x in (b, c) if mode.is_held(x)]
+            apart = margin if held and not set(held) & settle else 0.0
+            pairs.append(Pair(("object", b), ("object", c), apart, bool(held)))
     return pairs
 
 

@@ -317,3 +317,18 @@ def test_certificate_rests_on_in_a_region(scenes) -> None:  # type: ignore[no-un
     h = np.eye(4)
     h[:3, 3] = [0.5, 0.1, 0.0275]  # 2.5 mm above: beyond the 1 mm a contact may be open
     assert "floats" in str(rests_on(scene, frames | {"b1": h}, "b1", "spot", TOL))
+
+
+CYLINDER = Body("token", "cylinder", (0.02, 0.06), np.eye(4))  # radius 2 cm, 6 cm tall
+
+
+@pytest.mark.parametrize("azimuth", [0.0, 0.3, np.pi / 4, 2.0])
+def test_a_cylinder_is_grasped_at_any_angle_about_its_axis(azimuth: float) -> None:
+    """Side: approached along any horizontal direction, the frame on the axis at centre height
+    (depth 2 cm = the radius); top: closing at any yaw. A box keeps its faces."""
+    approach = np.array([np.cos(azimuth), np.sin(azimuth), 0.0])
+    p = np.zeros(3)  # on the axis at centre height: `depth` (the radius) inside the face
+    assert violated(grasp_residuals("side", side(approach), p, CYLINDER, Hand(0.02, 0.08))) == []
+    assert violated(grasp_residuals("top", down(azimuth), np.zeros(3), CYLINDER, PANDA)) == []
+    if azimuth in (0.3, 2.0):
+        assert "grasp_face" in violated(grasp_residuals("side", side(approach), p, BOX, Hand(0.025, 0.08)))
