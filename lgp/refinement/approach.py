@@ -41,7 +41,7 @@ MIN_DISTANCE = 0.01
 #: the most any joint may move on an approach step [rad or m]: a few centimetres of straight
 #: motion stay on one IK branch (measured: a tower-4 retreat that jumped branches in one step,
 #: joint 5 by 1.5 rad, swept a finger through the box it had just released)
-MAX_JOINT_STEP = 0.5
+MAX_JOINT_STEP = 1.0
 
 
 @dataclass(frozen=True)

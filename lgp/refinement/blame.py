@@ -42,3 +42,40 @@ def action_violations(program: Program, x: np.ndarray) -> np.ndarray:
 def _action_of(program: Program, point: float) -> int:
     """The action whose segment holds path point `point` (fractional between points)."""
     return min(max(math.ceil(point / program.layout.steps) - 1, 0), program.layout.actions - 1)
+
+
+#: a row violated by more than this [m or rad] counts as part of a refutation
+CONFLICT_VIOLATION = 1e-3
+
+
+#: rows of a placement: violated, the object could not be put where it must rest
+PLACEMENT_ROWS = ("on_surface", "upright", "inside", "centred")
+
+
+def collision_context(program: Program, x: np.ndarray) -> frozenset[str] | None:
+    """The bodies a failed keyframe program's last action collides with, when its object's
+    placement is all it fails on: every row violated at the last keyframe is a placement row
+    or a distance row between objects and obstacles (no robot link, no grasp row: then the
+    robot's configuration, which other prefixes change, is part of the cause). None
+    otherwise; the empty set if nothing collides (the object hovers over what is in the way)."""
+    last = program.layout.actions
+    g = np.array(ca.Function("g", [program.x], [program.g])(x)).ravel()
+    over = np.maximum(program.lbg - g, g - program.ubg)
+    for b in program.blocks:
+        m = _KEYFRAME.match(b.name)
+        if not (m and int(m.group(1)) == last and b.size) or b.name.rsplit(".", 1)[-1] in PLACEMENT_ROWS:
+            continue
+        if over[b.start:b.start + b.size].max() > CONFLICT_VIOLATION:
+            return None
+    cands, out = program.candidates, set()
+    if cands is None or not cands.margins.size:
+        return frozenset()
+    short = cands.margins - cands.distances(x)
+    checks = program.layout.check_points()
+    for (a, b, c), v in zip(cands.keys, short):
+        if v <= CONFLICT_VIOLATION or checks[c].index != program.layout.keyframe(last):
+            continue
+        if a[0] == "link" or b[0] == "link":
+            return None
+        out |= {a[1], b[1]}
+    return frozenset(out)

@@ -19,10 +19,10 @@ from lgp.logic.skeletons import Skeleton
 from lgp.modes.modes import Mode, Switch, fluent_roles
 from lgp.modes.trajectory import Trajectory
 from lgp.problem import Problem
-from lgp.refinement.blame import action_violations
+from lgp.refinement.blame import action_violations, collision_context
 from lgp.refinement.layout import Layout
 from lgp.refinement.named_rows import NamedRows
-from lgp.refinement.nlp import NlpResult, solve_program
+from lgp.refinement.nlp import FEASIBLE_STOPS, NlpResult, solve_program
 from lgp.refinement.options import RefineOptions, path_hessian
 from lgp.refinement.program import ACTIVE_WINDOW, Program, build_program, candidates, path_rows, skeleton_rows
 from lgp.verify.certificate import Certificate, certify
@@ -123,6 +123,7 @@ class KeyframeBound:
     blame: int | None = None
     named: NamedRows | None = field(default=None, repr=False)  # the skeleton's, for its path
     frames: dict[str, np.ndarray] = field(default_factory=dict, repr=False)  # objects at the keyframes (T+1, 4, 4)
+    context: frozenset[str] | None = None  # infeasible: the bodies its last action collides with, if only that
 
     @property
     def feasible(self) -> bool:
@@ -175,6 +176,7 @@ def keyframe_bound(problem: Problem, skeleton: Skeleton, options: RefineOptions,
     bound = KeyframeBound(skeleton, res, prog.q_of(res.x), 0.0, named=named, frames=frames)
     if not res.success and len(skeleton):
         bound.blame = int(np.argmax(action_violations(prog, res.x)))
+        bound.context = collision_context(prog, res.x)
     bound.time_s = time.perf_counter() - t0
     return bound
 
@@ -200,8 +202,8 @@ def path_solution(problem: Problem, bound: KeyframeBound, options: RefineOptions
                   deadline: float | None = None) -> Solution:
     """The full path warm-started from feasible keyframes, then its certificate. A path whose
     only fault is a collision between its check points (a corner cut) is densified until it
-    is certified, the rounds or the time run out, a round cuts no fewer corners than the one
-    before, or a round fails to solve: first with
+    is certified, the rounds or the time run out, a round cuts as deep (within 10 %) at no new
+    place as the one before, or a round fails to solve: first with
     `REPAIR_SUBSTEPS` times the check points per step, then with check points added where the
     certificate found the cut (and around it), each round warm-started from the last (the
     first, if it fails from the path that cut through, from the path's own warm start)."""
@@ -213,14 +215,16 @@ def path_solution(problem: Problem, bound: KeyframeBound, options: RefineOptions
     if options.homotopy == "auto":
         start = homotopy_start(problem, bound, start, options.seed, deadline)
     x0 = _perturbed(world, start, skeleton_rng(skeleton, options.seed + 1))
-    layout = Layout(len(skeleton), opts.steps, opts.substeps)
+    layout = Layout(len(skeleton), opts.steps, opts.substeps, approach_checks(len(skeleton), opts.steps))
     sol = _path(problem, sol, layout, x0, options, deadline, t1, named=bound.named)
-    stage, before = "path", np.inf
+    stage, before = "path", (np.inf, ())
     for r in range(REPAIR_ROUNDS):
         cuts = _corner_cuts(sol)
-        if not cuts or len(cuts) >= before or (deadline is not None and time.perf_counter() >= deadline):
-            break  # certified, failing otherwise, no better than the round before, or out of time
-        before = len(cuts)
+        depth = sol.certificate.failures()[0].depth if cuts else 0.0  # type: ignore[union-attr]
+        if not cuts or (depth > 0.9 * before[0] and set(cuts) <= set(before[1])) or \
+                (deadline is not None and time.perf_counter() >= deadline):
+            break  # certified, failing otherwise, no deeper insight than the round before, or out of time
+        before = (depth, cuts)
         layout = replace(layout, substeps=(opts.substeps + 1) * REPAIR_SUBSTEPS - 1) if r == 0 else \
             replace(layout, extra=tuple(sorted(set(layout.extra) | _around(cuts, layout))))
         x, stage = sol.stages[stage].x, "path_dense" if r == 0 else f"path_dense_{r + 1}"
@@ -258,6 +262,26 @@ def homotopy_start(problem: Problem, bound: KeyframeBound, start: np.ndarray, se
         if path is not None:
             out[j * steps:(j + 1) * steps + 1] = path
     return out.ravel()
+
+
+#: where [fraction of a step] more check points sit on the step into a pre-grasp point and the
+#: step out of a post-release point: the hand comes closest to the object there, often from far
+#: (measured: under panda_ceiling's low slab the hand swooped from 33 cm to 1.5 cm above b1 in
+#: one step and cut its corner between the check points)
+APPROACH_CHECKS = (0.625, 0.75, 0.875)
+
+
+def approach_checks(actions: int, steps: int) -> tuple[float, ...]:
+    """Extra check points on the second-to-last step before every keyframe and the second step
+    after it (the steps next to the approach and retreat steps)."""
+    if steps < 3:
+        return ()
+    out = []
+    for k in range(actions + 1):
+        key = k * steps
+        out += [key - 2 + f for f in APPROACH_CHECKS if k > 0]
+        out += [key + 2 - f for f in APPROACH_CHECKS if k < actions]
+    return tuple(sorted(out))
 
 
 def _corner_cuts(sol: Solution) -> tuple[float, ...]:
@@ -307,10 +331,12 @@ def _solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list
                  approach: NamedRows | None = None) -> tuple[Program, NlpResult]:
     """Solve with the distance rows within `window` [m] of their margin at the warm start; if
     a row left out ends up violated, add the rows near the solution and solve again from it
-    (at most three rounds). IPOPT stops at the deadline."""
+    (at most three rounds). A solution IPOPT stopped short of optimal (FEASIBLE_STOPS) is
+    solved once more from itself, so that it converges. IPOPT stops at the deadline."""
     active = None
     cands = candidates(world, layout, modes, switches, window)
     named = named if named is not None else skeleton_rows(world, modes, switches)
+    polished: tuple[Program, NlpResult] | None = None
     for _ in range(3):
         if active is None:
             active = cands.near(x0, window)
@@ -318,6 +344,11 @@ def _solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list
                              approach=approach)
         res = solve_program(prog, replace(options.nlp, hessian=hessian, deadline=deadline))
         cands = prog.candidates
+        if polished is not None and not res.success:
+            return polished  # the polish lost feasibility: keep what it started from
+        if res.success and res.status in FEASIBLE_STOPS and polished is None:
+            polished, x0 = (prog, res), res.x  # short of optimal: once more from where it stopped
+            continue
         if not res.success or cands is None or prog.active is None or prog.active.all():
             break
         d = cands.distances(res.x)

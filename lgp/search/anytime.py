@@ -33,6 +33,8 @@ class SearchStats:
     paths: int = 0
     pruned: int = 0
     skipped: int = 0
+    conflicts: int = 0  # conflicts learned (lgp.search.bounds)
+    learned_skips: int = 0  # of the skipped nodes, those skipped by a conflict, unsolved
     dropped: int = 0
     open_peak: int = 0
     exhausted: bool = False
@@ -73,6 +75,9 @@ def tree_search(problem: Problem, options: SolveOptions, t0: float) -> SearchOut
             break
         if bounds.pruned_prefix(node.actions) is not None:
             out.stats.skipped += 1
+        elif bounds.conflicted(node.actions) is not None:
+            out.stats.skipped += 1
+            out.stats.learned_skips += 1
         elif not node.is_leaf:
             if options.prefix_bounds == "every-node" and node.actions:
                 bound = bounds.keyframes(frontier.skeleton(node))
@@ -121,5 +126,6 @@ def _record(out: SearchOutcome, sol: Solution, t0: float) -> None:
 def _finish(stats: SearchStats, frontier: Frontier, bounds: PrefixBounds) -> None:
     stats.keyframe_programs = sum(bounds.refined.values())
     stats.pruned = len(bounds.pruned)
+    stats.conflicts = sum(map(len, bounds.conflicts.values()))
     stats.dropped = frontier.dropped
     stats.open_peak = frontier.peak

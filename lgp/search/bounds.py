@@ -3,6 +3,12 @@
 A prefix's keyframe program holds the constraints of its actions only; if it is infeasible,
 so is every skeleton that starts with it, and the search prunes that whole subtree. A
 feasible prefix's keyframes warm-start the programs of the skeletons below it.
+
+Conflicts: when a pruned prefix fails only because its last action a puts its object into
+collision with bodies that had not moved (obstacles, objects still where the scene put them;
+lgp.refinement.blame.collision_context), any other prefix that ends with a while those
+bodies have still not moved fails the same way: it is pruned without a solve (place(b1,
+spot) while b5 still stands on the spot, after any moves of other boxes).
 """
 
 from __future__ import annotations
@@ -14,6 +20,7 @@ import numpy as np
 
 from lgp.logic.skeletons import Skeleton
 from lgp.logic.strips import Action
+from lgp.modes.modes import ground_switch
 from lgp.problem import Problem
 from lgp.refinement.driver import KeyframeBound, keyframe_bound
 from lgp.search.options import SolveOptions
@@ -31,6 +38,8 @@ class PrefixBounds:
         self.refined: Counter[Prefix] = Counter()
         self.pruned: set[Prefix] = set()
         self.trace: list[tuple[Prefix, bool]] = []  # every keyframe program solved: prefix, feasible
+        self.conflicts: dict[Action, list[frozenset[str]]] = {}  # action -> bodies that must not have moved
+        self._object: dict[Action, str | None] = {}
 
     def keyframes(self, skeleton: Skeleton) -> KeyframeBound:
         """The bound of skeleton (a prefix or complete), solved on first request only."""
@@ -42,7 +51,46 @@ class PrefixBounds:
             self.trace.append((key, bound.feasible))
             if not bound.feasible and not bound.out_of_time:
                 self.pruned.add(key)
+                self._learn(skeleton, bound)
         return self.cache[key]
+
+    def _learn(self, skeleton: Skeleton, bound: KeyframeBound) -> None:
+        """Keep the conflict of a pruned prefix whose last action (a release) fails only to place
+        its object: the context is what it collides with and what rests on its support, every
+        one of them unmoved so far (else nothing is kept)."""
+        key = skeleton.actions
+        if bound.context is None or not key:
+            return
+        switches, modes = self.problem.modes(skeleton)
+        last = switches[-1]
+        if last is None or last.kind != "release":
+            return
+        resting = {b for b, s in modes[-2].resting if s == last.support and b != last.object}
+        movable = {b.name for b in self.problem.scene.objects}
+        context = frozenset((bound.context & movable) | resting) - {last.object}
+        if not context or context & self.moved(key[:-1]):
+            return
+        self.conflicts.setdefault(key[-1], []).append(context)
+
+    def moved_by(self, action: Action) -> str | None:
+        """The object an action's mode switch moves (None: it switches nothing)."""
+        if action not in self._object:
+            p = self.problem
+            sw = ground_switch(p.refinement, action, p.params[action.name], p.scene.robots[0].name)
+            self._object[action] = sw.object if sw is not None else None
+        return self._object[action]
+
+    def moved(self, actions: Prefix) -> set[str]:
+        return {o for o in map(self.moved_by, actions) if o is not None}
+
+    def conflicted(self, actions: Prefix) -> Prefix | None:
+        """The shortest prefix of `actions` that ends in a known conflict, if any."""
+        moved: set[str] = set()
+        for i, a in enumerate(actions):
+            if any(not (ctx & moved) for ctx in self.conflicts.get(a, ())):
+                return actions[:i + 1]
+            moved |= {self.moved_by(a)} - {None}  # type: ignore[arg-type]
+        return None
 
     def pruned_prefix(self, actions: Prefix) -> Prefix | None:
         """The pruned prefix `actions` starts with, if any."""

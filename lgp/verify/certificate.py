@@ -28,12 +28,14 @@ from lgp.verify.well_formed import well_formed
 
 @dataclass(frozen=True)
 class Check:
-    """One check; `at`: where along the path [points, fractional] it fails (collisions)."""
+    """One check; `at`: where along the path [points, fractional] it fails (collisions), and
+    `depth` [m] by how much at worst."""
 
     name: str
     ok: bool
     detail: str
     at: tuple[float, ...] = ()
+    depth: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -93,7 +95,7 @@ def collisions(world: World, traj: Trajectory, switches: list[Switch | None], to
               f"{tol.margin * 1e3:.1f} mm")
     if sw.open_steps:
         detail += f"; {sw.open_steps} steps between samples could not be settled"
-    return Check("collisions", sw.ok, detail, sw.at)
+    return Check("collisions", sw.ok, detail, sw.at, max(0.0, -sw.worst))
 
 
 def certify(world: World, refinement: Refinement, traj: Trajectory, states: list[State],
