@@ -55,8 +55,9 @@ PLACEMENT_ROWS = ("on_surface", "upright", "inside", "centred")
 def collision_context(program: Program, x: np.ndarray) -> frozenset[str] | None:
     """The bodies a failed keyframe program's last action collides with, when its object's
     placement is all it fails on: every row violated at the last keyframe is a placement row
-    or a distance row between objects and obstacles (no robot link, no grasp row: then the
-    robot's configuration, which other prefixes change, is part of the cause). None
+    or a distance row between objects, obstacles and the releasing hand (no other robot link,
+    no grasp row: then the robot's configuration, which other prefixes change, is part of the
+    cause). None
     otherwise; the empty set if nothing collides (the object hovers over what is in the way)."""
     last = program.layout.actions
     g = np.array(ca.Function("g", [program.x], [program.g])(x)).ravel()
@@ -70,12 +71,14 @@ def collision_context(program: Program, x: np.ndarray) -> frozenset[str] | None:
     cands, out = program.candidates, set()
     if cands is None or not cands.margins.size:
         return frozenset()
+    sw = program.switches[-1]
+    hand = cands.world.hand(sw.leaver) if sw is not None and sw.leaver is not None else set()
     short = cands.margins - cands.distances(x)
     checks = program.layout.check_points()
     for (a, b, c), v in zip(cands.keys, short):
         if v <= CONFLICT_VIOLATION or checks[c].index != program.layout.keyframe(last):
             continue
-        if a[0] == "link" or b[0] == "link":
+        if (a[0] == "link" and a not in hand) or b[0] == "link":  # the releasing hand is where its object is
             return None
-        out |= {a[1], b[1]}
+        out |= {r[1] for r in (a, b) if r[0] != "link"}
     return frozenset(out)

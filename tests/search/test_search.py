@@ -227,3 +227,17 @@ def test_every_node_bounds_prune_before_expanding_and_refine_each_prefix_once(bl
     assert all(actions[:k] in set(prefixes) for k in range(1, len(actions) + 1))
     pruned = [p for p, ok in out.trace if not ok]
     assert pruned and not any(q[: len(p)] == p and q != p for p in pruned for q in prefixes[prefixes.index(p) + 1:])
+
+
+def test_a_learned_conflict_prunes_siblings_that_repeat_it(blocked) -> None:  # type: ignore[no-untyped-def]
+    """place(r,box,shelf) fails while the plug still fills the shelf: the conflict (that action,
+    the plug unmoved) prunes the skeletons that only move the box around first, unsolved, and
+    not the ones that move the plug away."""
+    from lgp.search.anytime import tree_search
+
+    out = tree_search(blocked, lgp.SolveOptions(top_k=3), time.perf_counter())
+    tried = [str(s.skeleton) for s in out.failed + out.solved]
+    assert out.stats.conflicts >= 1 and out.stats.learned_skips >= 1
+    assert "pick(r,box,table) ; place(r,box,floor) ; pick(r,box,floor) ; place(r,box,shelf)" not in tried
+    assert "pick(r,plug,shelf) ; place(r,plug,floor) ; pick(r,box,table) ; place(r,box,shelf)" in \
+        [str(s.skeleton) for s in out.solved]
