@@ -237,7 +237,9 @@ def skeleton_rows(world: World, modes: list[Mode], switches: list[Switch | None]
 def path_rows(world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None],
               distance: dict[str, float] | None = None) -> NamedRows | None:
     """The approach rows of a path program (lgp.refinement.approach) on x itself (None: none);
-    `distance[grasp kind]` [m], the declaration's defaults if not given."""
+    `distance[grasp kind]` [m], the declaration's defaults if not given. They shape the path,
+    they are not part of R(s): rows no joint can change are dropped, and those that then fail
+    (a planar arm cannot set an object down vertically) are left out rather than refuting."""
     specs = approaches(layout, modes, switches, dict(APPROACH) if distance is None else distance)
     if not specs:
         return None
@@ -280,7 +282,7 @@ def build_program(world: World, layout: Layout, modes: list[Mode], switches: lis
     frames = ca.Function("frames", [b.x], b.object_frames())
     start = np.tile(world.q_start(), layout.points) if x0 is None else x0
     return Program(layout, b.nq, b.x, b.cost(), g, lbg, ubg, lbx, ubx, start, blocks, modes, switches,
-                   frames, b.tracks.objects, list(named.infeasible) + list(approach.infeasible if approach else []),
+                   frames, b.tracks.objects, list(named.infeasible),
                    [fn], named, cols, approach, rows, cands, active, margins if idx.size else None)
 
 
