@@ -25,7 +25,8 @@ PROBLEMS = [
     "planar2r_relay_flip",
     "planar2r_relay_side",
 ]
-SEARCH_SOLVES = ["gantry_tight", "gantry_blocked", "gantry_dual", "planar2r_relay", "planar2r_relay_flip"]
+SEARCH_SOLVES = ["gantry_tight", "gantry_blocked", "gantry_dual", "planar2r_relay", "planar2r_relay_flip",
+                 "planar2r_relay_side"]
 SKELETON_SOLVES = ["panda_tower4_blocked"]
 
 

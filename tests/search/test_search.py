@@ -235,9 +235,10 @@ def test_a_learned_conflict_prunes_siblings_that_repeat_it(blocked) -> None:  # 
     not the ones that move the plug away."""
     from lgp.search.anytime import tree_search
 
-    out = tree_search(blocked, lgp.SolveOptions(top_k=3), time.perf_counter())
+    out = tree_search(blocked, lgp.SolveOptions(), time.perf_counter())
     tried = [str(s.skeleton) for s in out.failed + out.solved]
     assert out.stats.conflicts >= 1 and out.stats.learned_skips >= 1
-    assert "pick(r,box,table) ; place(r,box,floor) ; pick(r,box,floor) ; place(r,box,shelf)" not in tried
-    assert "pick(r,plug,shelf) ; place(r,plug,floor) ; pick(r,box,table) ; place(r,box,shelf)" in \
-        [str(s.skeleton) for s in out.solved]
+    # without the conflict, the box's moves to the floor or back onto the table came first (f = 4)
+    assert tried == ["pick(r,box,table) ; place(r,box,shelf)",
+                     "pick(r,plug,shelf) ; place(r,plug,floor) ; pick(r,box,table) ; place(r,box,shelf)"]
+    assert out.solved and out.stats.skeletons == 2
