@@ -41,15 +41,22 @@ def hand_near(switches: list[Switch | None], modes: list[Mode], segment: int, ah
     return {rb for rb, kind in _switching(switches, modes, segment, ahead, behind)} - hand_free(switches, modes, segment)
 
 
+def adjacent_switches(switches: list[Switch | None], j: int, ahead: bool,
+                      behind: bool) -> tuple[Switch | None, Switch | None]:
+    """The switch at keyframe j+1 (if `ahead`) and the one at keyframe j (if `behind`) of segment j."""
+    nxt = switches[j] if ahead and j < len(switches) else None
+    prev = switches[j - 1] if behind and j >= 1 else None
+    return nxt, prev
+
+
 def _switching(switches: list[Switch | None], modes: list[Mode], j: int, ahead: bool,
                behind: bool) -> list[tuple[tuple[str, str], str]]:
     """((robot, object), grasp kind) of the hand taking an object at keyframe j+1 and of the
     one leaving an object at keyframe j."""
     out = []
-    nxt = switches[j] if ahead and j < len(switches) else None
+    nxt, prev = adjacent_switches(switches, j, ahead, behind)
     if nxt is not None and nxt.taker is not None:
         out.append(((nxt.taker, nxt.object), nxt.grasp))
-    prev = switches[j - 1] if behind and j >= 1 else None
     if prev is not None and prev.leaver is not None:
         out.append(((prev.leaver, prev.object), modes[j - 1].grasp(prev.object)))
     return out

@@ -216,7 +216,10 @@ def path_solution(problem: Problem, bound: KeyframeBound, options: RefineOptions
         start = homotopy_start(problem, bound, start, options.seed, deadline)
     x0 = _perturbed(world, start, skeleton_rng(skeleton, options.seed + 1))
     layout = Layout(len(skeleton), opts.steps, opts.substeps, approach_checks(len(skeleton), opts.steps))
-    sol = _path(problem, sol, layout, x0, options, deadline, t1, named=bound.named)
+    switches, modes = problem.modes(skeleton)
+    # the approach rows take path points only: the same for every densified layout, built once
+    approach = path_rows(world, layout, modes, switches, dict(problem.refinement.approach))
+    sol = _path(problem, sol, layout, x0, options, deadline, t1, named=bound.named, approach=approach)
     stage, before = "path", (np.inf, ())
     for r in range(REPAIR_ROUNDS):
         cuts = _corner_cuts(sol)
@@ -229,11 +232,11 @@ def path_solution(problem: Problem, bound: KeyframeBound, options: RefineOptions
             replace(layout, extra=tuple(sorted(set(layout.extra) | _around(cuts, layout))))
         x, stage = sol.stages[stage].x, "path_dense" if r == 0 else f"path_dense_{r + 1}"
         repaired = _path(problem, replace(sol, stages=dict(sol.stages)), layout, x, options, deadline, t1, stage,
-                         bound.named)
+                         bound.named, approach)
         if repaired.status == "infeasible" and r == 0:  # stuck where it cut through: from the warm start instead
             stage = "path_dense_from_start"
             repaired = _path(problem, replace(sol, stages=dict(sol.stages)), layout, x0, options, deadline, t1,
-                             stage, bound.named)
+                             stage, bound.named, approach)
         if repaired.status not in ("solved", "uncertified"):
             break
         sol = repaired
@@ -302,10 +305,10 @@ def _around(cuts: tuple[float, ...], layout: Layout) -> set[float]:
 
 
 def _path(problem: Problem, sol: Solution, layout: Layout, x0: np.ndarray, options: RefineOptions,
-          deadline: float | None, t1: float, stage: str = "path", named: NamedRows | None = None) -> Solution:
+          deadline: float | None, t1: float, stage: str = "path", named: NamedRows | None = None,
+          approach: NamedRows | None = None) -> Solution:
     switches, modes = problem.modes(sol.skeleton)
     hessian = path_hessian(options.path_hessian, layout.points * problem.world.nq)
-    approach = path_rows(problem.world, layout, modes, switches, dict(problem.refinement.approach))
     prog, path = _solve_stage(problem.world, layout, modes, switches, x0, options, hessian, deadline, named,
                               options.path_window, approach)
     sol.stages[stage] = path

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 from lgp.geometry.world import BodyRef, World
 from lgp.modes.modes import Mode, Switch
-from lgp.refinement.contacts import hand_free, hand_near
+from lgp.refinement.contacts import adjacent_switches, hand_free, hand_near
 
 
 @dataclass(frozen=True)
@@ -46,10 +46,9 @@ def settling(switches: list[Switch | None], segment: int, ahead: bool, behind: b
     """Objects lifted off on the first step of segment j (`behind`: grasped at keyframe j) or set
     down on its last step (`ahead`: released at keyframe j+1)."""
     out = set()
-    nxt = switches[segment] if ahead and segment < len(switches) else None
+    nxt, prev = adjacent_switches(switches, segment, ahead, behind)
     if nxt is not None and nxt.kind == "release":
         out.add(nxt.object)
-    prev = switches[segment - 1] if behind and segment >= 1 else None
     if prev is not None and prev.kind == "grasp":
         out.add(prev.object)
     return out
