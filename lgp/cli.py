@@ -4,41 +4,80 @@
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import sys
 import time
 from pathlib import Path
+from typing import NoReturn
 
 from lgp.errors import LgpError
 
 DEFAULT_PROBLEM = Path(__file__).resolve().parent.parent / "models" / "seed_lab"
 
 
+EXIT_CODES = "exit codes: 0 solved (verify: certified), 1 no solution within the limits (the reason names the limit), 2 bad input"
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with one-line errors (its default prints the whole usage) and defaults in the help."""
+
+    def __init__(self, *args, **kwargs) -> None:  # type: ignore[no-untyped-def]
+        kwargs.setdefault("formatter_class", argparse.ArgumentDefaultsHelpFormatter)
+        kwargs.setdefault("epilog", EXIT_CODES)
+        super().__init__(*args, **kwargs)
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"lgp: error: {message} (see {self.prog} --help)\n")
+
+
+def _version() -> str:
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("lgp")
+    except PackageNotFoundError:  # pragma: no cover - run from a source tree
+        return "unknown"
+
+
 def _parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog="lgp", description="Logic-Geometric Programming task-and-motion planner")
-    sub = ap.add_subparsers(dest="command", required=True)
+    ap = _Parser(prog="lgp", description="Logic-Geometric Programming task-and-motion planner")
+    ap.add_argument("--version", action="version", version=f"lgp {_version()}")
+    sub = ap.add_subparsers(dest="command", required=True, parser_class=_Parser)
     s = sub.add_parser("solve", help="solve one problem (default: the bundled seed lab)")
     s.add_argument("problem", nargs="?", default=None, help="problem folder or problem.pddl")
     s.add_argument("--budget", type=float, default=60.0, help="wall-time budget [s]")
     s.add_argument("--top-k", type=int, default=1, help="certified skeletons to find and rank by cost (failed ones listed too)")
     s.add_argument("--skeleton", help="solve this skeleton file instead of searching")
-    s.add_argument("--json", help="write the result JSON here")
+    s.add_argument("--json", help="write the result JSON here (- : to standard output, instead of the report)")
     s.add_argument("--html", help="write a self-contained meshcat animation here")
-    s.add_argument("--seed", type=int, default=0, help="seed of the warm-start noise")
+    s.add_argument("--seed", type=int, default=0, help="seed of the warm-start noise (≥ 0)")
     s.add_argument("--save-skeleton", help="write the skeleton found to this skeleton file")
     s.add_argument("--max-length", type=int, help="longest skeleton searched (default: shortest plan + 4)")
     s.add_argument("--max-open", type=int, default=100_000, help="cap on open search nodes (bounds memory)")
+    s.add_argument("--max-memory", type=float, default=4.0, metavar="GB",
+                   help="resident memory at which the solve stops with status capped [GB]")
+    s.add_argument("--max-states", type=int, default=200_000,
+                   help="cap on the states of the symbolic search (bounds its memory)")
     s.add_argument("--prefix-bounds", choices=("on-failure", "every-node"), default="on-failure",
                    help="solve prefix keyframe programs when a skeleton fails (default) or at every node")
     v = sub.add_parser("verify", help="re-certify a result JSON, whoever wrote it (exit 0 certified, 1 not, 2 bad input)")
     v.add_argument("problem", help="problem folder or problem.pddl the result solves")
     v.add_argument("result", help="result JSON (lgp solve --json)")
     b = sub.add_parser("batch", help="solve many problems, one JSON line each")
-    b.add_argument("problems", nargs="+", help="problem folders")
+    b.add_argument("problems", nargs="+", help="problem folders, or folders searched for them (e.g. models)")
     b.add_argument("--jobs", type=int, default=1, help="problems solved in parallel")
-    b.add_argument("--out", default="results.jsonl", help="JSON lines file (appended; finished problems are skipped)")
+    b.add_argument("--out", default="results.jsonl",
+                   help="JSON lines file (appended, locked while the batch runs; answered problems are skipped)")
     b.add_argument("--budget", type=float, default=60.0, help="wall-time budget per problem [s]")
     b.add_argument("--seed", type=int, default=0)
+    b.add_argument("--seeds", type=int, default=1, help="seeds from --seed: one task per problem and seed")
+    b.add_argument("--retry-failed", action="store_true",
+                   help="solve again the problems whose newest record is error or budget")
+    b.add_argument("--scheduler", metavar="ADDRESS", help="run on this Dask scheduler (e.g. tcp://host:8786)")
+    r = sub.add_parser("report", help="an HTML page of plots of a batch's results file")
+    r.add_argument("results", help="JSON lines file of lgp batch")
+    r.add_argument("--out", default="report.html", help="HTML file to write")
     m = sub.add_parser("bench", help="median solve times of problems (not a test: compare within one run)")
     m.add_argument("problems", nargs="+", help="problem folders")
     m.add_argument("--repeat", type=int, default=5)
@@ -60,7 +99,12 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "batch":
             from lgp.batch import run_batch
 
-            return run_batch(args.problems, args.out, args.jobs, args.budget, args.seed)
+            return run_batch(args.problems, args.out, args.jobs, args.budget, args.seed, seeds=args.seeds,
+                             retry_failed=args.retry_failed, scheduler=args.scheduler)
+        if args.command == "report":
+            from lgp.batch_report import write_report
+
+            return write_report(args.results, args.out)
         if args.command == "bench":
             from lgp.bench import run_bench
 
@@ -82,20 +126,20 @@ def _solve(args: argparse.Namespace) -> int:
     import lgp
     from lgp.report import print_result
 
+    options = lgp.SolveOptions(budget_s=args.budget, top_k=args.top_k, seed=args.seed, max_length=args.max_length,
+                               max_open=args.max_open, prefix_bounds=args.prefix_bounds,
+                               max_memory_gb=args.max_memory, max_states=args.max_states)
     for out in (args.json, args.html, args.save_skeleton):
         _check_writable(out)
     problem = lgp.load(args.problem or DEFAULT_PROBLEM)
-    t_load = time.perf_counter() - t0
-    if args.budget < 0 or args.top_k < 1 or args.max_open < 1 or (args.max_length is not None and args.max_length < 0):
-        raise lgp.InputError(None, "--budget must be ≥ 0, --top-k and --max-open ≥ 1, --max-length ≥ 0")
-    options = lgp.SolveOptions(budget_s=args.budget, top_k=args.top_k, seed=args.seed,
-                               max_length=args.max_length, max_open=args.max_open, prefix_bounds=args.prefix_bounds)
     skeleton = lgp.read_skeleton(args.skeleton, problem) if args.skeleton else None
+    t_load = time.perf_counter() - t0
     result = lgp.solve(problem, options, skeleton=skeleton)
     result.times["load_s"] = t_load
     result.times["total_s"] = time.perf_counter() - t0
+    report = sys.stderr if args.json == "-" else sys.stdout  # stdout is the JSON's then
     try:
-        print_result(problem, result)
+        print_result(problem, result, file=report)
     except BrokenPipeError:  # `lgp solve | head`: still write the outputs and keep the exit code true
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
     _write_outputs(args, problem, result, options)
@@ -122,18 +166,27 @@ def _verify(args: argparse.Namespace) -> int:
 
 def _check_writable(path: str | None) -> None:
     """Fail before solving, not after, when an output file cannot be written."""
-    if path is None:
+    if path is None or path == "-":
         return
-    folder = Path(path).resolve().parent
+    target = Path(path)
+    folder = target.resolve().parent
+    if target.is_dir():
+        raise LgpError(f"{path}: cannot write: it is a folder")
+    if target.exists() and not target.is_file():
+        raise LgpError(f"{path}: cannot write: not a regular file")
     if not folder.is_dir():
         raise LgpError(f"{path}: cannot write: folder {folder} does not exist")
+    if not os.access(folder, os.W_OK) or (target.exists() and not os.access(target, os.W_OK)):
+        raise LgpError(f"{path}: cannot write: permission denied")
 
 
 def _write_outputs(args: argparse.Namespace, problem, result, options) -> None:  # type: ignore[no-untyped-def]
     from lgp.io.result_json import result_dict, write_result
 
     data = result_dict(problem, result, options)
-    if args.json:
+    if args.json == "-":
+        sys.stdout.write(json.dumps(data, indent=1) + "\n")
+    elif args.json:
         write_result(args.json, data)
     if args.html and result.best is not None:
         from lgp.viz import write_html

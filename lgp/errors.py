@@ -18,3 +18,7 @@ class InputError(LgpError):
         self.reason = message
         where = "" if self.path is None else (f"{self.path}:{line}: " if line else f"{self.path}: ")
         super().__init__(f"{where}{message}")
+
+
+class OptionError(LgpError, ValueError):
+    """An option out of its range or not one of its choices (API and CLI alike)."""

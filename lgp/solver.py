@@ -14,16 +14,33 @@ from typing import Any
 
 from lgp.logic.skeletons import Skeleton
 from lgp.problem import Problem
-from lgp.refinement.driver import Solution, check_start, decode, floating_goal, refine, refine_within
+from lgp.refinement.driver import (
+    Solution,
+    check_start,
+    decode,
+    floating_goal,
+    limits_of,
+    refine,
+    refine_within,
+)
+from lgp.resources import active
 from lgp.search.anytime import SearchOutcome, tree_search
 from lgp.search.options import SolveOptions
 
-__all__ = ["Result", "Solution", "SolveOptions", "check_start", "decode", "floating_goal", "refine", "solve"]
+__all__ = ["STATUSES", "Result", "Solution", "SolveOptions", "check_start", "decode", "floating_goal", "refine", "solve"]
+
+
+#: the statuses of a Result
+STATUSES = ("solved", "infeasible", "unreachable", "budget", "capped", "length-limit", "error")
 
 
 @dataclass
 class Result:
-    """The outcome of `solve`: `status` is solved | infeasible | unreachable | budget | error;
+    """The outcome of `solve`. `status`: solved (certified) | infeasible (every skeleton there is
+    was tried and failed) | unreachable (no goal state is symbolically reachable) | budget (the
+    time ran out) | capped (a memory cap: the state cap, the open-list cap or `max_memory_gb`) |
+    length-limit (every skeleton up to the length limit failed or none reaches the goal within
+    it; longer ones may exist) | error; `reason` names the limit and its value.
     `candidates`: the certified skeletons ranked by cost, then the failed ones in the order
     tried (at most top_k of each); `search`: what the tree search did."""
 
@@ -38,37 +55,77 @@ class Result:
 
 def solve(problem: Problem, options: SolveOptions | None = None, skeleton: Skeleton | None = None) -> Result:
     """The tree search (or the one skeleton given) until top_k skeletons are certified, the
-    tree is exhausted or the budget is spent."""
+    tree is exhausted or a limit (budget, memory, length) ends it."""
     options = options or SolveOptions()
     t0 = time.perf_counter()
+    with active(limits_of(options, t0 + options.budget_s)):
+        return _solve(problem, options, skeleton, t0)
+
+
+def _solve(problem: Problem, options: SolveOptions, skeleton: Skeleton | None, t0: float) -> Result:
     check_start(problem)
     floats = floating_goal(problem)
     if floats:
         return Result(problem.name, "infeasible", floats, None, [], {"total_s": time.perf_counter() - t0})
-    if skeleton is None and not problem.goal_reachable():
-        return Result(problem.name, "unreachable", "the goal is symbolically unreachable from the initial state",
-                      None, [], {"total_s": time.perf_counter() - t0})
     if skeleton is not None:
         sol = refine_within(problem, skeleton, options, t0 + options.budget_s)
         out = SearchOutcome([sol] if sol.status == "solved" else [], [] if sol.status == "solved" else [sol])
-        out.out_of_time = sol.status == "budget"
+        out.limit = {"budget": "budget", "capped": "memory"}.get(sol.status)
     else:
         out = tree_search(problem, options, t0)
-    return _result(problem, out, time.perf_counter() - t0, options.top_k, searched=skeleton is None)
+    return _result(problem, out, time.perf_counter() - t0, options, searched=skeleton is None)
 
 
-def _result(problem: Problem, out: SearchOutcome, total: float, top_k: int, searched: bool) -> Result:
-    ranked = out.solved[:top_k] + out.failed[:top_k]
+def _result(problem: Problem, out: SearchOutcome, total: float, options: SolveOptions, searched: bool) -> Result:
+    ranked = out.solved[: options.top_k] + out.failed[: options.top_k]
     search = out.stats.as_dict() if searched else {}
+    times = {"total_s": total}
     if out.solved:
-        return Result(problem.name, "solved", "", out.solved[0], ranked, {"total_s": total}, search)
-    status = "budget" if out.out_of_time else "infeasible"
-    if not out.failed:
-        reason = ("budget spent before any skeleton was refined" if status == "budget"
-                  else f"no skeleton reaches the goal within {out.stats.max_length} actions")
-    else:
+        return Result(problem.name, "solved", "", out.solved[0], ranked, times, search)
+    status, reason = verdict(out, options, searched)
+    return Result(problem.name, status, reason, None, ranked, times, search)
+
+
+def verdict(out: SearchOutcome, options: SolveOptions, searched: bool = True) -> tuple[str, str]:
+    """The status and reason of a search that certified nothing: which limit ended it, and its value."""
+    tried = _tried(out)
+    stats = out.stats
+    if out.limit == "budget":
+        where = f"in the symbolic search after {stats.symbolic_states} states" if out.where == "symbolic" else \
+            (f"after {len(out.failed)} skeleton(s); " + tried if out.failed else "before any skeleton was refined")
+        return "budget", f"budget of {options.budget_s:g} s spent {where}"
+    if out.limit == "memory":
+        where = f"in the symbolic search after {stats.symbolic_states} states" if out.where == "symbolic" else \
+            (f"after {len(out.failed)} skeleton(s); " + tried if out.failed else "in program construction")
+        return "capped", f"memory cap of {options.max_memory_gb:g} GB (max_memory_gb) reached {where}"
+    if out.limit == "states":
+        return "capped", (f"symbolic state graph capped at {options.max_states} states (max_states) before a "
+                          "goal state was reached: goal reachability undecided")
+    if out.limit == "open":
+        return "capped", (f"open list capped at {options.max_open} nodes (max_open): {stats.dropped} nodes dropped "
+                          "unsearched; " + (tried or "no skeleton was refined"))
+    if out.limit == "unreachable":
+        return "unreachable", "the goal is symbolically unreachable from the initial state"
+    if out.limit == "length" or not searched:
+        return _length_verdict(out, options, tried, searched)
+    return "infeasible", f"every skeleton there is was tried ({len(out.failed)}) and failed; " + tried
+
+
+def _length_verdict(out: SearchOutcome, options: SolveOptions, tried: str, searched: bool) -> tuple[str, str]:
+    if not searched:  # the one skeleton given failed: nothing was searched beyond it
         first = out.failed[0]
-        reason = f"every skeleton tried ({len(out.failed)}) failed; first: {first.skeleton}: {first.reason}"
-        if status == "budget":
-            reason = f"budget spent after {len(out.failed)} skeletons; " + reason
-    return Result(problem.name, status, reason, None, ranked, {"total_s": total}, search)
+        return first.status if first.status in ("infeasible", "uncertified") else "infeasible", first.reason
+    L, d0 = out.stats.max_length, out.stats.shortest
+    limit = f"--max-length {L}" if options.max_length is not None else \
+        f"the shortest plan's {d0} + extra_length {options.extra_length}"
+    if d0 is None:
+        return "length-limit", f"no plan of at most {L} actions ({limit}) reaches the goal; longer ones were not searched"
+    return "length-limit", (f"every skeleton of at most {L} actions ({limit}) failed ({len(out.failed)} tried); "
+                            f"longer ones were not searched; " + tried)
+
+
+def _tried(out: SearchOutcome) -> str:
+    if not out.failed:
+        return ""
+    first = out.failed[0]
+    return f"first tried: {first.skeleton}: {first.reason}"

@@ -19,6 +19,7 @@ from typing import Generic, TypeVar
 
 from lgp.errors import LgpError
 from lgp.logic.strips import Action, State, Task, successor
+from lgp.resources import Limits
 
 DEFAULT_MAX_STATES = 200_000
 
@@ -48,10 +49,14 @@ class Skeleton:
 
 @dataclass(frozen=True, eq=False)
 class StateGraph:
-    """The states reachable from s_0 (explored breadth-first) with exact goal distances d(s).
+    """The states reachable from s_0 (explored breadth-first) with goal distances d(s).
 
-    truncated is True when exploration stopped at max_states; then the graph is partial and
-    the distances are not exact, so goal_distance refuses to answer.
+    `stop` says why exploration ended: None (every reachable state explored: the distances
+    are exact), "depth" (states deeper than `depth_limit` were not explored: the distances are
+    those within that depth, which is all a skeleton of at most `depth_limit` actions can
+    visit, since its i-th state lies at depth ≤ i), or a cap: "states" (`max_states`),
+    "budget" or "memory" (lgp.resources); then the graph is partial (`truncated`) and only
+    `goal_depth` is known. Goal states are not expanded (a skeleton stops at its first goal).
     """
 
     states: tuple[State, ...]
@@ -59,15 +64,27 @@ class StateGraph:
     edges: tuple[tuple[tuple[Action, int], ...], ...]
     """edges[i]: (a, j) with γ(states[i], a) = states[j], in signature order."""
     distances: tuple[int | None, ...]
-    truncated: bool
+    stop: str | None = None
+    goal_depth: int | None = None
+    """d(s_0), exact, when a goal state was reached before exploration stopped."""
+    depth_limit: int | None = None
+
+    @property
+    def truncated(self) -> bool:
+        return self.stop in CAPS
 
     @classmethod
-    def build(cls, task: Task, max_states: int = DEFAULT_MAX_STATES) -> StateGraph:
-        """Forward BFS from s_0 (at most max_states states), then backward BFS from the goal states."""
-        states, index, edges, truncated = _explore(task, max_states)
-        goals = [i for i, s in enumerate(states) if task.goal.satisfied(s)]
-        distances = _distances_to(goals, edges)
-        return cls(tuple(states), MappingProxyType(index), tuple(edges), distances, truncated)
+    def build(cls, task: Task, max_states: int = DEFAULT_MAX_STATES, *, limits: Limits | None = None,
+              max_length: int | None = None, extra_length: int | None = None) -> StateGraph:
+        """Forward BFS from s_0, then backward BFS from the goal states. Exploration stops at
+        `max_states` states or when `limits` are hit; with `max_length`, below that depth;
+        with `extra_length`, that many layers below the first goal state."""
+        ex = _Exploration(task, max_states, limits, max_length, extra_length)
+        ex.run()
+        goals = [i for i, goal in enumerate(ex.is_goal) if goal]
+        distances = (None,) * len(ex.states) if ex.stop in CAPS else _distances_to(goals, ex.edges)
+        return cls(tuple(ex.states), MappingProxyType(ex.index), tuple(ex.edges), distances,
+                   ex.stop, ex.goal_depth, ex.limit_depth)
 
     def __len__(self) -> int:
         return len(self.states)
@@ -82,27 +99,75 @@ class StateGraph:
     @property
     def shortest_plan_length(self) -> int | None:
         """d(s_0): the length of a shortest plan, None if the goal is unreachable."""
-        return self.goal_distance(self.states[0])
+        if self.goal_depth is None and self.stop is not None:
+            raise LgpError(f"goal reachability undecided: exploration stopped ({self.stop}) "
+                           f"after {len(self.states)} states")
+        return self.goal_depth
 
 
-def _explore(task: Task, max_states: int) -> tuple[list[State], dict[State, int], list, bool]:
-    states, index, edges, truncated = [task.init], {task.init: 0}, [], False
-    for i in count():
-        if i == len(states):
-            return states, index, edges, truncated
+#: the reasons an exploration stops that leave the graph partial
+CAPS = ("states", "budget", "memory")
+CHECK_EVERY = 512  # states explored between two checks of the limits
+
+
+class _Exploration:
+    """The breadth-first exploration behind StateGraph.build."""
+
+    def __init__(self, task: Task, max_states: int, limits: Limits | None, max_length: int | None,
+                 extra_length: int | None) -> None:
+        self.task, self.max_states, self.limits, self.extra = task, max_states, limits, extra_length
+        self.states, self.index, self.depth = [task.init], {task.init: 0}, [0]
+        self.edges: list[tuple[tuple[Action, int], ...]] = []
+        self.is_goal: list[bool] = []
+        self.stop: str | None = None
+        self.goal_depth: int | None = None
+        self.limit_depth = max_length
+
+    def run(self) -> None:
+        while len(self.edges) < len(self.states):
+            i = len(self.edges)
+            if i % CHECK_EVERY == 0 and self.limits is not None and (kind := self.limits.hit()):
+                self.stop = kind
+                return self._scan_goals()
+            self.edges.append(self._expand(i))
+            if self.stop == "states":
+                return self._scan_goals()
+
+    def _expand(self, i: int) -> tuple[tuple[Action, int], ...]:
+        s, d = self.states[i], self.depth[i]
+        goal = self.task.goal.satisfied(s)
+        self.is_goal.append(goal)
+        if goal:
+            if self.goal_depth is None:
+                self.goal_depth = d
+                if self.limit_depth is None and self.extra is not None:
+                    self.limit_depth = d + self.extra
+            return ()
+        if self.limit_depth is not None and d >= self.limit_depth:
+            self.stop = self.stop or "depth"
+            return ()
         out = []
-        for a in task.applicable_actions(states[i]):
-            t = successor(states[i], a)
-            j = index.get(t)
-            if j is None and len(states) >= max_states:
-                truncated = True
-                continue
+        for a in self.task.applicable_actions(s):
+            t = successor(s, a)
+            j = self.index.get(t)
             if j is None:
-                j = index[t] = len(states)
-                states.append(t)
+                if len(self.states) >= self.max_states:
+                    self.stop = "states"
+                    continue
+                j = self.index[t] = len(self.states)
+                self.states.append(t)
+                self.depth.append(d + 1)
             out.append((a, j))
-        edges.append(tuple(out))
-    raise AssertionError("unreachable")  # pragma: no cover
+        return tuple(out)
+
+    def _scan_goals(self) -> None:
+        """After a cap: the first goal among the states reached but not expanded (still exact:
+        breadth-first order), so the shortest plan length is known if a goal was reached."""
+        if self.goal_depth is None:
+            for i in range(len(self.edges), len(self.states)):
+                if self.task.goal.satisfied(self.states[i]):
+                    self.goal_depth = self.depth[i]
+                    break
 
 
 def _distances_to(goals: Iterable[int], edges: list) -> tuple[int | None, ...]:
@@ -195,7 +260,11 @@ def _task_space(task: Task) -> SearchSpace[State]:
 
 def search_space(task: Task, max_states: int = DEFAULT_MAX_STATES) -> SearchSpace:
     """The graph space if the reachable states fit in max_states, else the on-the-fly space."""
-    graph = StateGraph.build(task, max_states)
+    return space_of(task, StateGraph.build(task, max_states))
+
+
+def space_of(task: Task, graph: StateGraph) -> SearchSpace:
+    """The graph space of a graph that is whole or cut below a depth, else the on-the-fly space."""
     return _task_space(task) if graph.truncated else _graph_space(graph)
 
 

@@ -22,9 +22,10 @@ from lgp.problem import Problem
 from lgp.refinement.blame import action_violations, collision_context
 from lgp.refinement.layout import Layout
 from lgp.refinement.named_rows import NamedRows
-from lgp.refinement.nlp import FEASIBLE_STOPS, NlpResult, solve_program
+from lgp.refinement.nlp import FEASIBLE_STOPS, MEMORY_CAP, NlpResult, solve_program
 from lgp.refinement.options import RefineOptions, path_hessian
 from lgp.refinement.program import ACTIVE_WINDOW, Program, build_program, candidates, path_rows, skeleton_rows
+from lgp.resources import GB, LimitHit, Limits, active, check, checkpoint
 from lgp.verify.certificate import Certificate, certify
 
 #: IPOPT statuses that mean the time ran out, not that the program is infeasible
@@ -83,15 +84,30 @@ def refine(problem: Problem, skeleton: Skeleton, options: RefineOptions | None =
 
 def refine_within(problem: Problem, skeleton: Skeleton, options: RefineOptions, deadline: float) -> Solution:
     """`refine` until time.perf_counter() passes `deadline`, the start not checked again."""
-    bound = keyframe_bound(problem, skeleton, options, deadline=deadline)
-    if not bound.feasible:
-        return failed_keyframes(bound)
-    return refined_path(problem, bound, options, deadline)
+    with active(limits_of(options, deadline)):
+        bound = keyframe_bound(problem, skeleton, options, deadline=deadline)
+        if not bound.feasible:
+            return failed_keyframes(bound)
+        return refined_path(problem, bound, options, deadline)
 
 
 def failure_status(result: NlpResult) -> str:
-    """What a failed stage makes of its skeleton: budget if the time ran out, else infeasible."""
-    return "budget" if result.status in OUT_OF_TIME else "infeasible"
+    """What a failed stage makes of its skeleton: budget if the time ran out, capped if the
+    memory did, else infeasible."""
+    if result.status in OUT_OF_TIME:
+        return "budget"
+    return "capped" if result.status == MEMORY_CAP else "infeasible"
+
+
+def stopped(hit: LimitHit, x: np.ndarray) -> NlpResult:
+    """The result of a stage that a limit stopped before IPOPT ran."""
+    status = MEMORY_CAP if hit.kind == "memory" else OUT_OF_TIME[0]
+    return NlpResult(False, status, 0, float("nan"), float("inf"), "", 0.0, x)
+
+
+def limits_of(options: RefineOptions, deadline: float | None) -> Limits:
+    cap = None if options.max_memory_gb is None else int(options.max_memory_gb * GB)
+    return Limits(deadline, cap)
 
 
 @dataclass
@@ -133,8 +149,17 @@ class KeyframeBound:
     def out_of_time(self) -> bool:
         return self.result.status in OUT_OF_TIME
 
+    @property
+    def stopped(self) -> bool:
+        """A limit stopped it (time or memory): its infeasibility says nothing."""
+        return self.out_of_time or self.result.status == MEMORY_CAP
+
     def reason(self) -> str:
         r = self.result
+        if self.out_of_time:
+            return "budget spent in the keyframe program"
+        if r.status == MEMORY_CAP:
+            return "memory cap reached in the keyframe program"
         at = "" if self.blame is None else f" at action {self.blame + 1} ({self.skeleton.actions[self.blame]})"
         return f"keyframes infeasible{at} ({r.status}); worst: {r.worst} by {r.violation:.3g}"
 
@@ -159,16 +184,27 @@ def keyframe_bound(problem: Problem, skeleton: Skeleton, options: RefineOptions,
     layout = Layout(len(skeleton), 1, 0)
     q0 = np.tile(world.q_start(), (layout.points, 1)) if q0 is None else q0
     best: tuple[Program, NlpResult] | None = None
-    named = skeleton_rows(world, modes, switches)
+    try:
+        check(limits_of(options, deadline), "the keyframe program")
+        named = skeleton_rows(world, modes, switches)
+    except LimitHit as hit:
+        return KeyframeBound(skeleton, stopped(hit, q0.ravel()), q0, time.perf_counter() - t0)
     for attempt in attempts or range(max(1, options.keyframe_attempts)):
         rng = skeleton_rng(skeleton, options.seed, attempt)
         x0 = _restart(world, q0.ravel(), rng) if attempt >= options.keyframe_attempts else \
             _perturbed(world, q0.ravel(), rng, RETRY_NOISE if attempt else WARM_NOISE)
-        prog, res = _solve_stage(world, layout, modes, switches, x0, options, options.keyframe_hessian, deadline,
-                                 named, ACTIVE_WINDOW)
-        if best is None or res.success or res.status in OUT_OF_TIME or res.violation < best[1].violation:
+        try:
+            prog, res = _solve_stage(world, layout, modes, switches, x0, options, options.keyframe_hessian,
+                                     deadline, named, ACTIVE_WINDOW)
+        except LimitHit as hit:
+            if best is None:
+                return KeyframeBound(skeleton, stopped(hit, x0), q0, time.perf_counter() - t0, named=named)
+            best = (best[0], stopped(hit, best[1].x))
+            break
+        if best is None or res.success or res.status in OUT_OF_TIME + (MEMORY_CAP,) or \
+                res.violation < best[1].violation:
             best = (prog, res)  # of infeasible attempts, the nearest to feasible tells what to blame
-        settled = res.success or res.status in OUT_OF_TIME or res.status.startswith("structurally")
+        settled = res.success or res.status in OUT_OF_TIME + (MEMORY_CAP,) or res.status.startswith("structurally")
         if settled or (deadline is not None and time.perf_counter() >= deadline):
             break
     prog, res = best
@@ -188,7 +224,7 @@ def refined_path(problem: Problem, bound: KeyframeBound, options: RefineOptions,
     sol = path_solution(problem, bound, options, deadline)
     tried = options.keyframe_attempts
     for _ in range(options.restarts):
-        if sol.status in ("solved", "budget") or (deadline is not None and time.perf_counter() >= deadline):
+        if sol.status in ("solved", "budget", "capped") or (deadline is not None and time.perf_counter() >= deadline):
             break
         other = keyframe_bound(problem, bound.skeleton, options, deadline=deadline, attempts=range(tried, tried + 1))
         tried += 1
@@ -200,6 +236,18 @@ def refined_path(problem: Problem, bound: KeyframeBound, options: RefineOptions,
 
 def path_solution(problem: Problem, bound: KeyframeBound, options: RefineOptions,
                   deadline: float | None = None) -> Solution:
+    """`_path_solution`, or a Solution saying which limit stopped it."""
+    try:
+        return _path_solution(problem, bound, options, deadline)
+    except LimitHit as hit:
+        status = "budget" if hit.kind == "budget" else "capped"
+        why = "budget spent" if hit.kind == "budget" else "memory cap reached"
+        return Solution(bound.skeleton, status, reason=f"{why} in {hit.where} of the path",
+                        stages={"keyframes": bound.result}, times={"keyframes_s": bound.time_s})
+
+
+def _path_solution(problem: Problem, bound: KeyframeBound, options: RefineOptions,
+                   deadline: float | None = None) -> Solution:
     """The full path warm-started from feasible keyframes, then its certificate. A path whose
     only fault is a collision between its check points (a corner cut) is densified until it
     is certified, the rounds or the time run out, a round cuts as deep (within 10 %) at no new
@@ -207,6 +255,7 @@ def path_solution(problem: Problem, bound: KeyframeBound, options: RefineOptions
     `REPAIR_SUBSTEPS` times the check points per step, then with check points added where the
     certificate found the cut (and around it), each round warm-started from the last (the
     first, if it fails from the path that cut through, from the path's own warm start)."""
+    checkpoint("the path's warm start")
     skeleton = bound.skeleton
     sol = Solution(skeleton, "infeasible", stages={"keyframes": bound.result}, times={"keyframes_s": bound.time_s})
     t1 = time.perf_counter()
@@ -218,6 +267,7 @@ def path_solution(problem: Problem, bound: KeyframeBound, options: RefineOptions
     layout = Layout(len(skeleton), opts.steps, opts.substeps, approach_checks(len(skeleton), opts.steps))
     switches, modes = problem.modes(skeleton)
     # the approach rows take path points only: the same for every densified layout, built once
+    checkpoint("the approach rows")
     approach = path_rows(world, layout, modes, switches, dict(problem.refinement.approach))
     sol = _path(problem, sol, layout, x0, options, deadline, t1, named=bound.named, approach=approach)
     stage, before = "path", (np.inf, ())
@@ -254,6 +304,7 @@ def homotopy_start(problem: Problem, bound: KeyframeBound, start: np.ndarray, se
     switches, modes = problem.modes(bound.skeleton)
     out = start.reshape(-1, world.nq).copy()
     for j in range(len(bound.skeleton)):
+        checkpoint("the path's warm start")
         frames = {b: f[j] for b, f in bound.frames.items()}
         skip = hand_near(switches, modes, j, True, True)
         q_a, q_b = bound.q[j], bound.q[j + 1]
@@ -309,13 +360,22 @@ def _path(problem: Problem, sol: Solution, layout: Layout, x0: np.ndarray, optio
           approach: NamedRows | None = None) -> Solution:
     switches, modes = problem.modes(sol.skeleton)
     hessian = path_hessian(options.path_hessian, layout.points * problem.world.nq)
-    prog, path = _solve_stage(problem.world, layout, modes, switches, x0, options, hessian, deadline, named,
-                              options.path_window, approach)
+    try:
+        prog, path = _solve_stage(problem.world, layout, modes, switches, x0, options, hessian, deadline, named,
+                                  options.path_window, approach)
+    except LimitHit as hit:
+        sol.stages[stage] = stopped(hit, x0)
+        sol.status = failure_status(sol.stages[stage])
+        sol.reason = f"{'budget spent' if hit.kind == 'budget' else 'memory cap reached'} before the {stage} program"
+        return sol
     sol.stages[stage] = path
     sol.times["path_s"] = time.perf_counter() - t1
     if not path.success:
         sol.status = failure_status(path)
         sol.reason = f"{stage} infeasible ({path.status}); worst: {path.worst} by {path.violation:.3g}"
+        if sol.status != "infeasible":
+            sol.reason = f"{'budget spent' if sol.status == 'budget' else 'memory cap reached'} in the {stage} program"
+            return sol
         sol.failed_action = int(np.argmax(action_violations(prog, path.x))) if len(sol.skeleton) else None
         return sol
     return _certified(problem, sol, prog, path, modes, switches, time.perf_counter())
@@ -340,12 +400,18 @@ def _solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list
     cands = candidates(world, layout, modes, switches, window)
     named = named if named is not None else skeleton_rows(world, modes, switches)
     polished: tuple[Program, NlpResult] | None = None
+    limits = limits_of(options, deadline)
     for _ in range(3):
         if active is None:
             active = cands.near(x0, window)
+        if _stop(limits, polished):
+            return polished  # type: ignore[return-value]
         prog = build_program(world, layout, modes, switches, x0=x0, active=active, cands=cands, named=named,
                              approach=approach)
-        res = solve_program(prog, replace(options.nlp, hessian=hessian, deadline=deadline))
+        if _stop(limits, polished):
+            return polished  # type: ignore[return-value]
+        res = solve_program(prog, replace(options.nlp, hessian=hessian, deadline=deadline,
+                                          max_memory_bytes=limits.max_memory_bytes))
         cands = prog.candidates
         if polished is not None and not res.success:
             return polished  # the polish lost feasibility: keep what it started from
@@ -359,6 +425,16 @@ def _solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list
             break
         active, x0 = prog.active | (d < cands.margins + window), res.x
     return prog, res
+
+
+def _stop(limits: Limits, polished: tuple[Program, NlpResult] | None) -> bool:
+    """Once a limit is hit: True if a solution is in hand (`polished`, kept instead of its
+    polish), else raise LimitHit."""
+    if limits.hit() is None:
+        return False
+    if polished is None:
+        check(limits, "program construction")
+    return True
 
 
 def _certified(problem: Problem, sol: Solution, prog: Program, res: NlpResult, modes: list[Mode],

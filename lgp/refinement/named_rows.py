@@ -5,6 +5,7 @@ the keyframe program and the path program of one skeleton share them, so their d
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -13,6 +14,11 @@ import numpy as np
 
 from lgp.geometry.joint_frames import NumericFunction
 from lgp.refinement.callbacks import VectorFunction
+from lgp.resources import reserve
+
+#: what the exact Hessian and the Jacobian of named rows take to build, in multiples of the rows'
+#: own build (measured on panda_tower5's skeleton: rows 0.12-0.14 s, Hessian 0.19-0.33 s)
+HESSIAN_COST, JACOBIAN_COST = 2.5, 1.0
 
 
 @dataclass
@@ -36,6 +42,7 @@ class NamedRows:
     blocks: list[Block]
     infeasible: list[str]
     direct: bool = False  # cols index a path program's x, not the keyframe values
+    build_s: float = 0.0  # what building them took [s]: their derivatives take a multiple (HESSIAN_COST)
     _hessian: ca.Function | None = field(default=None, repr=False)
     _callback: Any = field(default=None, repr=False)
 
@@ -46,6 +53,7 @@ class NamedRows:
     def hessian(self) -> ca.Function:
         """(z, λ) -> ∇²_z (λ · c(z)), built on first use."""
         if self._hessian is None:
+            reserve("the Hessian of the named rows", HESSIAN_COST * self.build_s)
             z, lam = ca.SX.sym("z", self.cols.size), ca.SX.sym("lam", self.size)
             self._hessian = ca.Function("h_rows", [z, lam], [ca.hessian(ca.dot(lam, self.rows(z)), z)[0]])
         return self._hessian
@@ -54,6 +62,7 @@ class NamedRows:
         """z -> c as a callback with the Jacobian built once (an MX graph calling the SX
         function directly would have nlpsol derive its Jacobian anew for every program)."""
         if self._callback is None:
+            reserve("the Jacobian of the named rows", JACOBIAN_COST * self.build_s)
             z = ca.SX.sym("z", self.cols.size)
             jac = ca.jacobian(self.rows(z), z)
             values, jacobian = NumericFunction(self.rows), NumericFunction(ca.Function("named_rows_jacobian", [z], [jac]))
@@ -72,6 +81,7 @@ def named_rows(x: ca.MX, rows: Any, lbg: np.ndarray, ubg: np.ndarray, blocks: li
                infeasible: list[str], direct: bool = False) -> NamedRows:
     """NamedRows of the MX rows of the keyframe values x (size (T+1)·nq), made SX on the
     variables they depend on; `direct`: x is a path program's own x (cols index it)."""
+    t0 = time.perf_counter()
     xs = ca.SX.sym("x", x.shape[0])
     c = ca.Function("rows", [x], [rows]).expand()(xs)
     cols = np.unique(np.array(ca.jacobian_sparsity(c, xs).get_triplet()[1], dtype=int))
@@ -84,7 +94,8 @@ def named_rows(x: ca.MX, rows: Any, lbg: np.ndarray, ubg: np.ndarray, blocks: li
     if not keep.all():
         infeasible = infeasible + [f"{_block_of(blocks, i)}: {why}" for i, why in lost]
         c_z, lbg, ubg, blocks = c_z[np.flatnonzero(keep).tolist()], lbg[keep], ubg[keep], _reblocked(blocks, keep)
-    return NamedRows(ca.Function("named_rows", [z], [c_z]), cols, lbg, ubg, blocks, infeasible, direct=direct)
+    return NamedRows(ca.Function("named_rows", [z], [c_z]), cols, lbg, ubg, blocks, infeasible, direct=direct,
+                     build_s=time.perf_counter() - t0)
 
 
 #: random points at which a row's gradient must vanish to count as constant

@@ -8,16 +8,24 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
+from lgp.option_checks import choice, number
 from lgp.refinement.callbacks import MatrixFunction
 from lgp.refinement.program import Program
+from lgp.resources import Limits, checkpoint
 
 #: IPOPT stops short of optimality whose last iterate is still a solution if it is feasible
 #: (a restoration phase that fails from a feasible point: seen on the seed lab, 2e-12 from feasible)
 FEASIBLE_STOPS = ("Maximum_Iterations_Exceeded", "Solved_To_Acceptable_Level", "Restoration_Failed")
+#: the status of a run stopped by the memory cap (lgp.resources), like IPOPT's own time-out statuses
+MEMORY_CAP = "Memory_Cap_Exceeded"
 #: the violation [m or rad] up to which such a stop still counts as a solution: far below the
 #: certificate's tolerances (0.5 mm), which judge the result anyway; measured, the handover's
 #: paths stop at their iteration limit 2-3e-5 from feasible
 STOP_VIOLATION = 1e-4
+
+
+#: the Hessian modes of NlpOptions.hessian
+HESSIANS = ("exact", "linear-distances", "flat-distances", "limited-memory")
 
 
 @dataclass(frozen=True)
@@ -37,13 +45,25 @@ class NlpOptions:
     # instead of 41-122; non-monotonic: 13-20 instead of 32-54), paths about as many
     alpha_for_y: str = "min-dual-infeas"
     deadline: float | None = None  # time.perf_counter() at which IPOPT stops (Maximum_WallTime_Exceeded)
+    max_memory_bytes: int | None = None  # resident memory at which IPOPT stops (MEMORY_CAP)
+
+    def __post_init__(self) -> None:
+        number("max_iter", self.max_iter, 0, 10**6, integer=True)
+        number("tol", self.tol, 1e-14, 1.0)
+        number("constr_tol", self.constr_tol, 1e-14, 1.0)
+        choice("hessian", self.hessian, HESSIANS)
+        number("print_level", self.print_level, 0, 12, integer=True)
+        choice("alpha_for_y", self.alpha_for_y, ("primal", "bound-mult", "min", "max", "full", "min-dual-infeas",
+                                                 "safer-min-dual-infeas", "primal-and-full", "dual-and-full",
+                                                 "acceptor"))
 
 
 @dataclass
 class NlpResult:
     """Outcome of one IPOPT run: `success` means IPOPT converged (or stopped at its iteration
     limit, FEASIBLE_STOPS) and the worst violation is within tolerance; `worst` names the
-    block of the worst violated row."""
+    block of the worst violated row; `history`: IPOPT's cost `obj`, primal and dual
+    infeasibilities `inf_pr`, `inf_du` per iteration (0 = the warm start), to plot convergence."""
 
     success: bool
     status: str
@@ -53,6 +73,7 @@ class NlpResult:
     worst: str
     time_s: float
     x: np.ndarray = field(repr=False)
+    history: dict[str, list[float]] = field(default_factory=dict, repr=False)
 
 
 def violation(program: Program, g: np.ndarray) -> tuple[float, str]:
@@ -74,20 +95,22 @@ def solve_program(program: Program, options: NlpOptions = NlpOptions()) -> NlpRe
     opts = _ipopt_opts(options)
     if options.hessian != "limited-memory":
         opts["hess_lag"] = hessian_of_lagrangian(program, options.hessian != "flat-distances")
-    if options.deadline is not None:
-        deadline = _Deadline(options.deadline, program.x.shape[0], program.g.shape[0])
-        opts["iteration_callback"] = deadline
+    stop = None
+    if options.deadline is not None or options.max_memory_bytes is not None:
+        stop = _Stop(Limits(options.deadline, options.max_memory_bytes), program.x.shape[0], program.g.shape[0])
+        opts["iteration_callback"] = stop
     solver = ca.nlpsol("refine", "ipopt", nlp_problem(program), opts)
     out = solver(x0=program.x0, lbx=program.lbx, ubx=program.ubx, lbg=program.lbg, ubg=program.ubg)
     stats = solver.stats()
-    if stats["return_status"] == "User_Requested_Stop":
-        stats["return_status"] = "Maximum_WallTime_Exceeded"
+    if stats["return_status"] == "User_Requested_Stop" and stop is not None:
+        stats["return_status"] = MEMORY_CAP if stop.hit == "memory" else "Maximum_WallTime_Exceeded"
     x = np.array(out["x"]).ravel()
     viol, worst = violation(program, np.array(out["g"]).ravel())
     ok = (bool(stats["success"]) and viol <= 10 * options.constr_tol) or \
         (stats["return_status"] in FEASIBLE_STOPS and viol <= max(STOP_VIOLATION, 10 * options.constr_tol))
+    history = {k: list(stats.get("iterations", {}).get(k, [])) for k in ("obj", "inf_pr", "inf_du")}
     return NlpResult(ok, str(stats["return_status"]), int(stats["iter_count"]), float(out["f"]),
-                     viol, worst, time.perf_counter() - t0, x)
+                     viol, worst, time.perf_counter() - t0, x, history)
 
 
 def nlp_problem(program: Program) -> dict[str, ca.MX]:
@@ -120,14 +143,14 @@ def cost_hessian(program: Program) -> ca.DM:
     return ca.DM(sp, nz)
 
 
-class _Deadline(ca.Callback):
-    """IPOPT's iteration callback: stop once time.perf_counter() passes the deadline (the
-    solver's own max_wall_time would start counting only after its construction)."""
+class _Stop(ca.Callback):
+    """IPOPT's iteration callback: stop once a limit is hit, the deadline or the memory cap
+    (the solver's own max_wall_time would start counting only after its construction)."""
 
-    def __init__(self, deadline: float, nx: int, ng: int) -> None:
+    def __init__(self, limits: Limits, nx: int, ng: int) -> None:
         ca.Callback.__init__(self)
-        self.deadline, self.sizes = deadline, (nx, 1, ng, nx, ng, 0)
-        self.construct("deadline", {})
+        self.limits, self.sizes, self.hit = limits, (nx, 1, ng, nx, ng, 0), None
+        self.construct("stop", {})
 
     def get_n_in(self) -> int:
         return 6
@@ -142,7 +165,8 @@ class _Deadline(ca.Callback):
         return ca.Sparsity.dense(self.sizes[i], 1)
 
     def eval(self, arg: list) -> list:
-        return [1.0 if time.perf_counter() >= self.deadline else 0.0]
+        self.hit = self.limits.hit()
+        return [0.0 if self.hit is None else 1.0]
 
 
 def hessian_of_lagrangian(program: Program, pose_curvature: bool = True) -> ca.Function:
@@ -154,6 +178,7 @@ def hessian_of_lagrangian(program: Program, pose_curvature: bool = True) -> ca.F
     lam_f, lam_g = ca.MX.sym("lam_f"), ca.MX.sym("lam_g", program.g.shape[0])
     h = lam_f * ca.triu(cost_hessian(program))
     for part, cols in program.row_parts():
+        checkpoint("the Hessian of the Lagrangian")
         if part.size:
             pick = ca.DM(ca.Sparsity.triplet(nx, len(cols), cols, list(range(len(cols)))), 1.0)
             h += ca.triu(ca.mtimes([pick, part.hessian()(x[cols], lam_g[n:n + part.size]), pick.T]))

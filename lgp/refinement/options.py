@@ -4,7 +4,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from lgp.refinement.nlp import NlpOptions
+from lgp.errors import OptionError
+from lgp.option_checks import choice, number
+from lgp.refinement.nlp import HESSIANS, NlpOptions
 
 #: measured (lgp bench, 3 seeds): flat-distances is faster on paths of ≤ 549 variables (pick-place,
 #: wall, tower-3, ceiling), linear-distances twice as fast on tower-5's 1359
@@ -40,3 +42,17 @@ class RefineOptions:
     homotopy: str = "auto"
     # keyframe solutions from random restarts tried when the path of the first fails
     restarts: int = 1
+    # resident memory [GB] at which program construction and IPOPT stop (status "capped"); None: no cap
+    max_memory_gb: float | None = 4.0
+
+    def __post_init__(self) -> None:
+        number("seed", self.seed, 0, 2**32 - 1, integer=True)
+        if not isinstance(self.nlp, NlpOptions):
+            raise OptionError(f"nlp = {self.nlp!r}: expected an NlpOptions")
+        choice("keyframe_hessian", self.keyframe_hessian, HESSIANS)
+        choice("path_hessian", self.path_hessian, ("auto",) + HESSIANS)
+        choice("homotopy", self.homotopy, ("auto", "off"))
+        number("path_window", self.path_window, 0.0, 1.0)
+        number("keyframe_attempts", self.keyframe_attempts, 1, 100, integer=True)
+        number("restarts", self.restarts, 0, 100, integer=True)
+        number("max_memory_gb", self.max_memory_gb, 0.0, none=True)

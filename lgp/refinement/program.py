@@ -33,6 +33,7 @@ from lgp.refinement.layout import CheckPoint, Layout
 from lgp.refinement.named_rows import Block, NamedRows, named_rows
 from lgp.refinement.pairs import Pair, segment_pairs
 from lgp.refinement.program_parts import ObjectTrack, gripper_function
+from lgp.resources import checkpoint
 
 
 @dataclass
@@ -245,6 +246,7 @@ def path_rows(world: World, layout: Layout, modes: list[Mode], switches: list[Sw
         return None
     b = _Builder(world, layout, modes, switches)
     for a in specs:
+        checkpoint("the approach rows")
         b.rows += approach_rows(a, b.gripper_column, lambda r, i: b.q[world.q_slices[r], i])
     return named_rows(b.x, *_stack_rows(b), direct=True)
 
@@ -332,12 +334,14 @@ def _collisions(b: _Builder, window: float) -> Candidates:
     cache: dict[tuple, list[Pair]] = {}
     where: dict[tuple, list[tuple[int, float]]] = {}
     for ci, c in enumerate(b.checks):
+        checkpoint("the distance rows")
         if c.is_point and c.index == 0:
             continue  # q_0 is given; its validity is checked before solving
         for key, margin in _active_pairs(b, c, cache).items():
             where.setdefault(key, []).append((ci, margin))
     side_a, side_b, geoms_a, geoms_b, margins, keys = [], [], [], [], [], []
     for (ra, rb), hits in sorted(where.items(), key=repr):
+        checkpoint("the distance rows")
         for c, m in hits:
             pa, pb = b.placement(ra, c), b.placement(rb, c)
             if not (b.moves(pa) or b.moves(pb)):

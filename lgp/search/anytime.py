@@ -14,9 +14,10 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
-from lgp.logic.skeletons import Skeleton, search_space
+from lgp.logic.skeletons import SearchSpace, Skeleton, StateGraph, space_of
 from lgp.problem import Problem
-from lgp.refinement.driver import Solution, failed_keyframes, refined_path
+from lgp.refinement.driver import Solution, failed_keyframes, limits_of, refined_path
+from lgp.resources import Limits
 from lgp.search.bounds import PrefixBounds
 from lgp.search.options import SolveOptions
 from lgp.search.tree import Frontier
@@ -27,6 +28,8 @@ class SearchStats:
     """What the search did; times [s] from the start of the solve."""
 
     max_length: int = 0
+    shortest: int | None = None  # d(s_0): actions of a shortest plan, when the symbolic search reached a goal
+    symbolic_states: int = 0  # states the symbolic search explored
     expanded: int = 0
     skeletons: int = 0
     keyframe_programs: int = 0
@@ -45,6 +48,14 @@ class SearchStats:
         return dict(self.__dict__)
 
 
+#: what can end a search before top_k skeletons are certified (SearchOutcome.limit):
+#: "budget" (the deadline), "memory" (the memory cap), "states" (the symbolic state cap),
+#: "open" (the open-list cap dropped nodes), "length" (skeletons longer than the length limit
+#: may exist), "unreachable" (no goal state is reachable at all), None (every skeleton there
+#: is was tried)
+LIMITS = ("budget", "memory", "states", "open", "length", "unreachable")
+
+
 @dataclass
 class SearchOutcome:
     """Solved skeletons ranked by cost, the failed ones in the order tried, and why it stopped."""
@@ -52,26 +63,33 @@ class SearchOutcome:
     solved: list[Solution] = field(default_factory=list)
     failed: list[Solution] = field(default_factory=list)
     stats: SearchStats = field(default_factory=SearchStats)
-    out_of_time: bool = False
+    limit: str | None = None
+    where: str = ""  # the phase a limit was hit in: "symbolic" or "" (the tree)
     trace: list = field(default_factory=list)  # keyframe programs solved, in order: (prefix, feasible)
+
+    @property
+    def out_of_time(self) -> bool:
+        return self.limit == "budget"
 
 
 def tree_search(problem: Problem, options: SolveOptions, t0: float) -> SearchOutcome:
-    """Search skeletons of `problem` from time t0 until top_k are certified or the budget ends."""
+    """Search skeletons of `problem` from time t0 until top_k are certified or a limit ends it."""
     deadline = t0 + options.budget_s
-    space = search_space(problem.task)
-    root_h = space.bound(space.root)
-    longest = options.max_length if options.max_length is not None else (root_h or 0) + options.extra_length
-    frontier = Frontier(space, longest, options.max_open, options.round_trips)
+    limits = limits_of(options, deadline)
+    out, space = _symbolic(problem, options, limits)
+    if space is None:
+        return out
+    frontier = Frontier(space, out.stats.max_length, options.max_open, options.round_trips)
     bounds = PrefixBounds(problem, options, deadline)
-    out = SearchOutcome(stats=SearchStats(max_length=longest))
-    while len(out.solved) < options.top_k:
-        if time.perf_counter() >= deadline:
-            out.out_of_time = True
+    while len(out.solved) < options.top_k and out.limit is None:
+        kind = limits.hit()
+        if kind is not None:
+            out.limit = kind
             break
         node = frontier.pop()
         if node is None:
             out.stats.exhausted = True
+            out.limit = "open" if frontier.dropped else _beyond(space, out.stats.max_length, options)
             break
         if bounds.pruned_prefix(node.actions) is not None:
             out.stats.skipped += 1
@@ -92,6 +110,38 @@ def tree_search(problem: Problem, options: SolveOptions, t0: float) -> SearchOut
     return out
 
 
+def _symbolic(problem: Problem, options: SolveOptions, limits: Limits) -> tuple[SearchOutcome, SearchSpace | None]:
+    """The state graph, explored once, breadth-first, within the limits and down to the length
+    limit; its search space, or None (with the outcome's limit) when no goal state was reached."""
+    graph = StateGraph.build(problem.task, options.max_states, limits=limits, max_length=options.max_length,
+                             extra_length=options.extra_length)
+    stats = SearchStats(shortest=graph.goal_depth, symbolic_states=len(graph))
+    out = SearchOutcome(stats=stats)
+    if graph.goal_depth is None:
+        out.limit, out.where = _SYMBOLIC_STOP[graph.stop], "symbolic"
+        stats.max_length = options.max_length if options.max_length is not None else 0
+        return out, None
+    stats.max_length = options.max_length if options.max_length is not None else graph.goal_depth + options.extra_length
+    if graph.truncated:
+        out.where = f"symbolic:{graph.stop}"  # the tree runs on states generated on the fly
+    return out, space_of(problem.task, graph)
+
+
+#: a symbolic search that reached no goal state, by why its exploration stopped
+_SYMBOLIC_STOP = {None: "unreachable", "depth": "length", "states": "states", "budget": "budget", "memory": "memory"}
+
+
+def _beyond(space: SearchSpace, longest: int, options: SolveOptions) -> str | None:
+    """After the tree is exhausted: "length" if a skeleton longer than the limit may exist."""
+    if space.longest is None:
+        return "length"
+    return None if space.longest + 2 * options.round_trips <= longest else "length"
+
+
+def _stage_limit(status: str) -> str | None:
+    return {"budget": "budget", "capped": "memory"}.get(status)
+
+
 def _evaluate(problem: Problem, bounds: PrefixBounds, skeleton: Skeleton, options: SolveOptions,
               deadline: float) -> Solution:
     """Keyframes of the whole skeleton; if infeasible, the prefix it blames; else the path."""
@@ -99,9 +149,9 @@ def _evaluate(problem: Problem, bounds: PrefixBounds, skeleton: Skeleton, option
     if bound.feasible:
         return refined_path(problem, bound, options, deadline)
     reason, i = bound.reason(), bound.blame
-    if not bound.out_of_time and i is not None and i < len(skeleton) - 1:
+    if not bound.stopped and i is not None and i < len(skeleton) - 1:
         prefix = bounds.keyframes(Skeleton(skeleton.actions[: i + 1], skeleton.states[: i + 2]))
-        if not prefix.feasible and not prefix.out_of_time:
+        if not prefix.feasible and not prefix.stopped:
             reason += f"; so is its prefix up to action {i + 1}: that subtree is pruned"
         elif prefix.feasible:
             reason += f"; its prefix up to action {i + 1} alone is feasible: the conflict is with later actions"
@@ -114,7 +164,7 @@ def _record(out: SearchOutcome, sol: Solution, t0: float) -> None:
     now = time.perf_counter() - t0
     if sol.status != "solved":
         out.failed.append(sol)
-        out.out_of_time |= sol.status == "budget"
+        out.limit = out.limit or _stage_limit(sol.status)
         return
     out.stats.first_s = now if out.stats.first_s is None else out.stats.first_s
     if not out.solved or sol.cost < out.solved[0].cost:

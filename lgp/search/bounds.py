@@ -49,7 +49,7 @@ class PrefixBounds:
             bound = keyframe_bound(self.problem, skeleton, self.options, self._warm_start(key), self.deadline)
             self.cache[key] = bound
             self.trace.append((key, bound.feasible))
-            if not bound.feasible and not bound.out_of_time:
+            if not bound.feasible and not bound.stopped:
                 self.pruned.add(key)
                 self._learn(skeleton, bound)
         return self.cache[key]

@@ -4,7 +4,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from lgp.option_checks import choice, number
 from lgp.refinement.options import AUTO_FLAT_VARIABLES, RefineOptions, path_hessian
+
+#: when the search solves prefix keyframe programs (SolveOptions.prefix_bounds)
+PREFIX_BOUNDS = ("on-failure", "every-node")
 
 __all__ = ["AUTO_FLAT_VARIABLES", "RefineOptions", "SolveOptions", "path_hessian"]
 
@@ -28,3 +32,18 @@ class SolveOptions(RefineOptions):
     # prefixes may return to the state two actions back this often (lgp.search.tree): re-placing
     # an object inside its own region, which changes no fluent but can free space
     round_trips: int = 1
+    # states the symbolic search explores at most (its memory); past it the answer is "capped"
+    # unless a goal state was reached first
+    max_states: int = 200_000
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        number("budget_s", self.budget_s, 0.0)
+        number("top_k", self.top_k, 1, 10**6, integer=True)
+        number("max_length", self.max_length, 0, 10**4, integer=True, none=True)
+        number("extra_length", self.extra_length, 0, 10**4, integer=True)
+        number("max_open", self.max_open, 1, 10**9, integer=True)
+        number("search_keyframe_iter", self.search_keyframe_iter, 1, 10**6, integer=True)
+        choice("prefix_bounds", self.prefix_bounds, PREFIX_BOUNDS)
+        number("round_trips", self.round_trips, 0, 100, integer=True)
+        number("max_states", self.max_states, 1, 10**9, integer=True)
