@@ -1,36 +1,54 @@
 """lgp: Logic-Geometric Programming, optimisation-based task-and-motion planning.
 
     problem = lgp.load("models/seed_lab")
-    result = lgp.solve(problem)
-    result.best.trajectory.q        # (T, nq) joint values
+    result = lgp.solve(problem)             # or lgp.solve("models/seed_lab")
+    result.best.trajectory.q                # (T, nq) joint values
 
 Imports are lazy: `import lgp` loads no solver.
 """
 
 from __future__ import annotations
 
-from typing import Any
+from importlib import import_module
+from typing import TYPE_CHECKING, Any
 
-__all__ = ["InputError", "LgpError", "SolveOptions", "load", "read_skeleton", "refine", "solve"]
+from lgp.errors import InputError, LgpError, OptionError
 
-from lgp.errors import InputError, LgpError
+#: public name -> the module that defines it
+_EXPORTS = {
+    "load": "lgp.problem",
+    "Problem": "lgp.problem",
+    "solve": "lgp.solver",
+    "Result": "lgp.solver",
+    "Solution": "lgp.solver",
+    "SolveOptions": "lgp.solver",
+    "STATUSES": "lgp.solver",
+    "refine": "lgp.refinement.driver",  # one skeleton: needs no search
+    "RefineOptions": "lgp.refinement.options",
+    "Skeleton": "lgp.logic.skeletons",
+    "read_skeleton": "lgp.problem.skeleton_file",
+    "read_result": "lgp.io.result_read",
+    "Event": "lgp.search.events",
+}
+
+__all__ = sorted([*_EXPORTS, "InputError", "LgpError", "OptionError"])
+
+if TYPE_CHECKING:  # for type checkers and IDEs; at run time the names load on first use
+    from lgp.io.result_read import read_result
+    from lgp.logic.skeletons import Skeleton
+    from lgp.problem import Problem, load
+    from lgp.problem.skeleton_file import read_skeleton
+    from lgp.refinement.driver import refine
+    from lgp.refinement.options import RefineOptions
+    from lgp.search.events import Event
+    from lgp.solver import STATUSES, Result, Solution, SolveOptions, solve
 
 
 def __getattr__(name: str) -> Any:
-    if name == "load":
-        from lgp.problem import load
-
-        return load
-    if name == "refine":  # one skeleton: needs no search
-        from lgp.refinement.driver import refine
-
-        return refine
-    if name in ("solve", "SolveOptions"):
-        from lgp import solver
-
-        return getattr(solver, name)
-    if name == "read_skeleton":
-        from lgp.problem.skeleton_file import read_skeleton
-
-        return read_skeleton
+    if name in _EXPORTS:
+        return getattr(import_module(_EXPORTS[name]), name)
     raise AttributeError(f"module 'lgp' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return list(__all__)

@@ -9,9 +9,13 @@ from __future__ import annotations
 import multiprocessing
 import resource
 import statistics
+import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
 from typing import Any
+
+from tqdm import tqdm
 
 COLUMNS = ("first_s", "best_s", "total_s", "keyframes_s", "path_s", "certificate_s", "key_iter", "path_iter",
            "cost", "skeletons", "keyframe_programs", "pruned")
@@ -21,9 +25,14 @@ def bench_problem(path: str, repeat: int, seed: int, top_k: int, budget: float, 
     """Medians over the certified ones of `repeat` solves by search for each of `seeds` seeds
     from `seed` (after one warm-up solve), how many runs were certified, the first failure's
     reason, and the peak memory."""
+    t0 = time.perf_counter()
     import lgp
 
-    problem = lgp.load(path)
+    problem = lgp.load(path)  # a fresh process: imports, PDDL parsers and YAML included
+    load_s = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    lgp.load(path)
+    reload_s = time.perf_counter() - t0
     lgp.solve(problem, lgp.SolveOptions(seed=seed, top_k=top_k, budget_s=budget))  # warm caches: robots, imports
     rows, failures, runs = [], [], 0
     for s in range(seed, seed + seeds):
@@ -38,7 +47,7 @@ def bench_problem(path: str, repeat: int, seed: int, top_k: int, budget: float, 
                 rows.append(_row(result, total))
     peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     out = {"problem": problem.name, "status": "solved" if rows else "failed", "solved": len(rows), "runs": runs,
-           "peak_mb": peak_mb, "reason": failures[0] if failures else ""}
+           "peak_mb": peak_mb, "reason": failures[0] if failures else "", "load_s": load_s, "reload_s": reload_s}
     return out | ({k: statistics.median(r[k] for r in rows) for k in COLUMNS} if rows else {})
 
 
@@ -56,22 +65,28 @@ def run_bench(problems: list[str], repeat: int, seed: int, top_k: int = 1, budge
     runs = f"{repeat}" if seeds == 1 else f"{repeat} x seeds {seed}..{seed + seeds - 1}"
     print(f"{'problem':<20} {'solved':>6} {'first':>7} {'best':>7} {'keyframes':>9} {'path':>7} {'key+path':>8} "
           f"{'iters':>8} {'cost':>7} {'certify':>7} {'tried':>5} {'kf-progs':>8} {'pruned':>6} {'peak MB':>7}"
-          f"   (median over the certified runs of {runs}; times in ms; top-k {top_k})")
+          f" {'load':>5} {'reload':>6}   (median over the certified runs of {runs}; times in ms; top-k {top_k};"
+          " load: lgp.load in a fresh process, imports included; reload: again)", flush=True)
     context = multiprocessing.get_context("spawn")
-    for path in problems:
-        with ProcessPoolExecutor(max_workers=1, mp_context=context) as pool:
-            r = pool.submit(bench_problem, path, repeat, seed, top_k, budget, seeds).result()
-        print(_line(r), flush=True)
+    with tqdm(total=len(problems), unit="problem", file=sys.stderr, leave=False, disable=not sys.stderr.isatty()) as bar:
+        for path in problems:
+            bar.set_postfix_str(Path(path).name)
+            with ProcessPoolExecutor(max_workers=1, mp_context=context) as pool:
+                r = pool.submit(bench_problem, path, repeat, seed, top_k, budget, seeds).result()
+            bar.clear()
+            print(_line(r), flush=True)
+            bar.update()
     return 0
 
 
 def _line(r: dict[str, Any]) -> str:
     rate = f"{r['solved']}/{r['runs']}"
     failed = f"\n{'':<20} first failure: {r['reason']}" if r["reason"] else ""
+    load = f" {r['load_s'] * 1e3:>5.0f} {r['reload_s'] * 1e3:>6.0f}"
     if r["status"] != "solved":
-        return f"{r['problem']:<20} {rate:>6} none certified{failed}"
+        return f"{r['problem']:<20} {rate:>6} none certified{load}{failed}"
     ms = {k: float(r[k]) * 1e3 for k in ("first_s", "best_s", "keyframes_s", "path_s", "certificate_s")}
     return (f"{r['problem']:<20} {rate:>6} {ms['first_s']:>7.0f} {ms['best_s']:>7.0f} {ms['keyframes_s']:>9.0f} "
             f"{ms['path_s']:>7.0f} {ms['keyframes_s'] + ms['path_s']:>8.0f} {int(r['key_iter']):>3}/{int(r['path_iter']):<4} "
             f"{float(r['cost']):>7.4f} {ms['certificate_s']:>7.0f} {int(r['skeletons']):>5} "
-            f"{int(r['keyframe_programs']):>8} {int(r['pruned']):>6} {float(r['peak_mb']):>7.0f}{failed}")
+            f"{int(r['keyframe_programs']):>8} {int(r['pruned']):>6} {float(r['peak_mb']):>7.0f}{load}{failed}")

@@ -59,6 +59,9 @@ def _parser() -> argparse.ArgumentParser:
                    help="resident memory at which the solve stops with status capped [GB]")
     s.add_argument("--max-states", type=int, default=200_000,
                    help="cap on the states of the symbolic search (bounds its memory)")
+    s.add_argument("-v", "--verbose", action="store_true",
+                   help="one line per search event on standard error (on a terminal, a live status line without it)")
+    s.add_argument("--ipopt-log", action="store_true", help="show IPOPT's own output of every program solved")
     s.add_argument("--prefix-bounds", choices=("on-failure", "every-node"), default="on-failure",
                    help="solve prefix keyframe programs when a skeleton fails (default) or at every node")
     v = sub.add_parser("verify", help="re-certify a result JSON, whoever wrote it (exit 0 certified, 1 not, 2 bad input)")
@@ -124,17 +127,24 @@ def main(argv: list[str] | None = None) -> int:
 def _solve(args: argparse.Namespace) -> int:
     t0 = time.perf_counter()
     import lgp
+    from lgp.progress_line import progress_for
+    from lgp.refinement.nlp import NlpOptions
     from lgp.report import print_result
 
+    nlp = NlpOptions(print_level=5) if args.ipopt_log else NlpOptions()
     options = lgp.SolveOptions(budget_s=args.budget, top_k=args.top_k, seed=args.seed, max_length=args.max_length,
                                max_open=args.max_open, prefix_bounds=args.prefix_bounds,
-                               max_memory_gb=args.max_memory, max_states=args.max_states)
+                               max_memory_gb=args.max_memory, max_states=args.max_states, nlp=nlp)
     for out in (args.json, args.html, args.save_skeleton):
         _check_writable(out)
     problem = lgp.load(args.problem or DEFAULT_PROBLEM)
     skeleton = lgp.read_skeleton(args.skeleton, problem) if args.skeleton else None
     t_load = time.perf_counter() - t0
-    result = lgp.solve(problem, options, skeleton=skeleton)
+    progress = progress_for(sys.stderr, args.verbose, args.budget)
+    try:
+        result = lgp.solve(problem, options, skeleton=skeleton, progress=progress)
+    finally:
+        getattr(progress, "close", lambda: None)()
     result.times["load_s"] = t_load
     result.times["total_s"] = time.perf_counter() - t0
     report = sys.stderr if args.json == "-" else sys.stdout  # stdout is the JSON's then

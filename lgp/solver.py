@@ -8,8 +8,11 @@ bound on the path), then the full path warm-started from it, then the certificat
 
 from __future__ import annotations
 
+import math
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 from lgp.logic.skeletons import Skeleton
@@ -25,9 +28,10 @@ from lgp.refinement.driver import (
 )
 from lgp.resources import active
 from lgp.search.anytime import SearchOutcome, tree_search
+from lgp.search.events import Event, Progress, quiet
 from lgp.search.options import SolveOptions
 
-__all__ = ["STATUSES", "Result", "Solution", "SolveOptions", "check_start", "decode", "floating_goal", "refine", "solve"]
+__all__ = ["STATUSES", "Event", "Result", "Solution", "as_skeleton", "SolveOptions", "check_start", "decode", "floating_goal", "refine", "solve"]
 
 
 #: the statuses of a Result
@@ -52,17 +56,43 @@ class Result:
     times: dict[str, float]
     search: dict[str, Any] = field(default_factory=dict)
 
+    def __repr__(self) -> str:
+        best = "" if self.best is None else f", best={self.best!r}"
+        why = f", reason={self.reason[:80] + ('…' if len(self.reason) > 80 else '')!r}" if self.reason else ""
+        return (f"Result({self.problem!r}, status={self.status!r}{why}{best}, candidates={len(self.candidates)}, "
+                f"total_s={self.times.get('total_s', math.nan):.3f})")
 
-def solve(problem: Problem, options: SolveOptions | None = None, skeleton: Skeleton | None = None) -> Result:
+
+def solve(problem: Problem | str | Path, options: SolveOptions | None = None,
+          skeleton: Skeleton | Sequence[str] | str | Path | None = None, progress: Progress = quiet) -> Result:
     """The tree search (or the one skeleton given) until top_k skeletons are certified, the
-    tree is exhausted or a limit (budget, memory, length) ends it."""
+    tree is exhausted or a limit (budget, memory, length) ends it. `problem`: a Problem or its
+    folder; `skeleton`: a Skeleton, action texts (["pick(r,box,table)", ...]) or a skeleton
+    file; `progress`: called with each search Event (lgp.search.events)."""
+    if not isinstance(problem, Problem):
+        from lgp.problem import load
+
+        problem = load(problem)
     options = options or SolveOptions()
+    if skeleton is not None and not isinstance(skeleton, Skeleton):
+        skeleton = as_skeleton(problem, skeleton)
     t0 = time.perf_counter()
     with active(limits_of(options, t0 + options.budget_s)):
-        return _solve(problem, options, skeleton, t0)
+        return _solve(problem, options, skeleton, t0, progress)
 
 
-def _solve(problem: Problem, options: SolveOptions, skeleton: Skeleton | None, t0: float) -> Result:
+def as_skeleton(problem: Problem, actions: Sequence[str] | str | Path) -> Skeleton:
+    """The skeleton of action texts (each 'pick(r,box,table)' or 'pick r box table'), or of a
+    skeleton file; LgpError naming the action that is not one or not applicable."""
+    from lgp.problem.skeleton_file import read_skeleton
+
+    if isinstance(actions, (str, Path)):
+        return read_skeleton(actions, problem)
+    return Skeleton.of(problem.task, list(actions))
+
+
+def _solve(problem: Problem, options: SolveOptions, skeleton: Skeleton | None, t0: float,
+           progress: Progress) -> Result:
     check_start(problem)
     floats = floating_goal(problem)
     if floats:
@@ -72,7 +102,7 @@ def _solve(problem: Problem, options: SolveOptions, skeleton: Skeleton | None, t
         out = SearchOutcome([sol] if sol.status == "solved" else [], [] if sol.status == "solved" else [sol])
         out.limit = {"budget": "budget", "capped": "memory"}.get(sol.status)
     else:
-        out = tree_search(problem, options, t0)
+        out = tree_search(problem, options, t0, progress)
     return _result(problem, out, time.perf_counter() - t0, options, searched=skeleton is None)
 
 

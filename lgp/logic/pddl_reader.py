@@ -8,11 +8,13 @@ declared, that arities match, and that init/goal arguments have the predicate's 
 
 from __future__ import annotations
 
+from collections import Counter
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from lgp.input_files import MAX_GROUND_ACTIONS
 from lgp.logic.grounding import Schema, ground
 from lgp.logic.pddl_errors import SUPPORTED_REQUIREMENTS, SUPPORTED_TEXT, Source, parse_with, section
 from lgp.logic.pddl_formulas import Literals, Place, conjunction
@@ -44,11 +46,11 @@ def load_task_and_domain(
     domain_path: str | Path, problem_path: str | Path, *, prune_static: bool = True
 ) -> tuple[Task, Vocabulary, tuple[Schema, ...]]:
     """load_task, plus the domain's vocabulary and lifted schemas (for layers that map names to geometry)."""
-    from pddl import parse_domain, parse_problem
+    from lgp.logic.pddl_parsers import domain_parser, problem_parser
 
     domain_source, problem_source = Source.read(domain_path), Source.read(problem_path)
-    domain = parse_with(parse_domain, domain_source)
-    problem = parse_with(parse_problem, problem_source)
+    domain = parse_with(domain_parser(), domain_source)
+    problem = parse_with(problem_parser(), problem_source)
     vocabulary, schemas = read_domain(domain, domain_source)
     task = read_problem(problem, problem_source, vocabulary, schemas, prune_static=prune_static)
     return task, vocabulary, schemas
@@ -64,8 +66,8 @@ def read_domain(domain: Any, source: Source) -> tuple[Vocabulary, tuple[Schema, 
     predicates = _predicates(domain.predicates, types, source)
     vocabulary = Vocabulary(_lower(domain.name), requirements, types, constants, predicates)
     schemas = tuple(_schema(a, vocabulary, source) for a in sorted(domain.actions, key=lambda a: _lower(a.name)))
-    names = [s.name for s in schemas]
-    for name in {n for n in names if names.count(n) > 1}:
+    names = Counter(s.name for s in schemas)
+    for name in sorted(n for n, count in names.items() if count > 1):
         raise source.error(f"action {name} is defined twice", source.find_form(f":action {name}"))
     return vocabulary, schemas
 
@@ -211,9 +213,33 @@ def read_problem(
     init = frozenset(grounder.fact(f) for f in problem.init)
     goal_literals = conjunction(problem.goal, Place(source, "the goal", section(":goal")))
     goal = grounder.goal(goal_literals)
+    _check_ground_size(schemas, objects, vocabulary.types, source)
     actions = ground(schemas, objects, vocabulary.types, init, prune_static)
     return Task(_lower(problem.name), vocabulary.name, tuple(sorted(objects.items())), actions, init, goal,
                 vocabulary.types)
+
+
+def _check_ground_size(schemas: tuple[Schema, ...], objects: Mapping[str, str], types: TypeHierarchy,
+                       source: Source) -> None:
+    """Refuse a task whose grounding could exceed MAX_GROUND_ACTIONS (bounded by the product of the
+    type-compatible objects of each parameter), before any is built: grounding and the search
+    that follows take time and memory in proportion."""
+    per_type = Counter(objects.values())
+    members: dict[str, int] = {}
+    sizes = {}
+    for schema in schemas:
+        count = 1
+        for _, wanted in schema.params:
+            if wanted not in members:
+                members[wanted] = sum(n for t, n in per_type.items() if types.is_subtype(t, wanted))
+            count *= members[wanted]
+        sizes[schema.name] = count
+    total = sum(sizes.values())
+    if total > MAX_GROUND_ACTIONS:
+        worst = max(sizes, key=lambda n: sizes[n])
+        raise source.error(f"the task grounds to up to {total} actions ({worst}: {sizes[worst]}) over "
+                           f"{len(objects)} objects; lgp grounds at most {MAX_GROUND_ACTIONS}",
+                           source.find_form(":objects"))
 
 
 def _check_domain_name(problem: Any, source: Source, vocabulary: Vocabulary) -> None:

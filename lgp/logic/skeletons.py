@@ -11,14 +11,14 @@ dead end of the length-L depth-first search.
 from __future__ import annotations
 
 from collections import deque
-from collections.abc import Callable, Hashable, Iterable, Iterator, Mapping
+from collections.abc import Callable, Generator, Hashable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from itertools import count
 from types import MappingProxyType
 from typing import Generic, TypeVar
 
 from lgp.errors import LgpError
-from lgp.logic.strips import Action, State, Task, successor
+from lgp.logic.strips import Action, State, Task, states_along, successor, validate_plan
 from lgp.resources import Limits
 
 DEFAULT_MAX_STATES = 200_000
@@ -45,6 +45,26 @@ class Skeleton:
     def signatures(self) -> tuple[tuple[str, ...], ...]:
         """The (name, *args) of each action: the skeleton's identity and sort key."""
         return tuple(a.signature for a in self.actions)
+
+    @classmethod
+    def of(cls, task: Task, actions: Sequence[str | Sequence[str]]) -> Skeleton:
+        """The skeleton of ground actions given as texts ('pick(r,box,table)' or 'pick r box
+        table') or (name, *args) lists, replayed from s_0; LgpError naming the action that is
+        not one of the task's, not applicable, or a goal not reached."""
+        ground = [task_action(task, a) for a in actions]
+        check = validate_plan(task, ground)
+        if not check.valid:
+            raise LgpError(f"not a skeleton of {task.name}: {check.reason}")
+        return cls(tuple(ground), states_along(task.init, ground))
+
+
+def task_action(task: Task, action: str | Sequence[str]) -> Action:
+    """One ground action of `task` from its text or its (name, *args); LgpError if it is none."""
+    key = action.split() if isinstance(action, str) and "(" not in action else action
+    try:
+        return task.action(key)
+    except (KeyError, ValueError) as e:
+        raise LgpError(str(e.args[0]) if e.args else f"no action {action!r}") from None
 
 
 @dataclass(frozen=True, eq=False)
@@ -268,14 +288,15 @@ def space_of(task: Task, graph: StateGraph) -> SearchSpace:
     return _task_space(task) if graph.truncated else _graph_space(graph)
 
 
-def _of_length(space: SearchSpace[Node], length: int) -> Iterator[Skeleton]:
+def _of_length(space: SearchSpace[Node], length: int) -> Generator[Skeleton, None, bool]:
     """Depth-first, in lexicographic signature order, all skeletons of exactly `length` actions.
 
     Returns (as the generator's value) whether a longer skeleton may exist: True iff some
     prefix was cut only because h(n) exceeded the remaining budget.
     """
     cut = False
-    nodes, actions = [space.root], []
+    nodes = [space.root]
+    actions: list[Action] = []
     on_path = {space.root}
     stack = [iter(space.expand(space.root))]
     while stack:

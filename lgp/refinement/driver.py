@@ -126,6 +126,10 @@ class Solution:
     times: dict[str, float] = field(default_factory=dict)
     failed_action: int | None = None
 
+    def __repr__(self) -> str:
+        cost = "" if self.status != "solved" else f", cost={self.cost:.4g}"
+        return f"Solution({str(self.skeleton)!r}, status={self.status!r}{cost})"
+
 
 @dataclass
 class KeyframeBound:

@@ -11,6 +11,7 @@ found, the tree is exhausted or the budget is spent.
 
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass, field
 
@@ -19,6 +20,7 @@ from lgp.problem import Problem
 from lgp.refinement.driver import Solution, failed_keyframes, limits_of, refined_path
 from lgp.resources import Limits
 from lgp.search.bounds import PrefixBounds
+from lgp.search.events import Event, Progress, quiet
 from lgp.search.options import SolveOptions
 from lgp.search.tree import Frontier
 
@@ -72,15 +74,19 @@ class SearchOutcome:
         return self.limit == "budget"
 
 
-def tree_search(problem: Problem, options: SolveOptions, t0: float) -> SearchOutcome:
-    """Search skeletons of `problem` from time t0 until top_k are certified or a limit ends it."""
+def tree_search(problem: Problem, options: SolveOptions, t0: float, progress: Progress = quiet) -> SearchOutcome:
+    """Search skeletons of `problem` from time t0 until top_k are certified or a limit ends it;
+    each step reported to `progress` (lgp.search.events)."""
     deadline = t0 + options.budget_s
     limits = limits_of(options, deadline)
     out, space = _symbolic(problem, options, limits)
+    report = _Reporter(progress, t0, out)
+    report("symbolic", "", f"{out.stats.symbolic_states} states, shortest plan {out.stats.shortest}, "
+                           f"lengths ≤ {out.stats.max_length}")
     if space is None:
         return out
     frontier = Frontier(space, out.stats.max_length, options.max_open, options.round_trips)
-    bounds = PrefixBounds(problem, options, deadline)
+    bounds = PrefixBounds(problem, options, deadline, report)
     while len(out.solved) < options.top_k and out.limit is None:
         kind = limits.hit()
         if kind is not None:
@@ -104,8 +110,12 @@ def tree_search(problem: Problem, options: SolveOptions, t0: float) -> SearchOut
             out.stats.expanded += 1
             frontier.expand(node)
         else:
-            _record(out, _evaluate(problem, bounds, frontier.skeleton(node), options, deadline), t0)
+            skeleton = frontier.skeleton(node)
+            sol = _evaluate(problem, bounds, skeleton, options, deadline, report)
+            _record(out, sol, t0)
+            report("verdict", str(skeleton), sol.status + (f": {sol.reason}" if sol.reason else ""))
     _finish(out.stats, frontier, bounds)
+    report("done", "", out.limit or ("top_k certified" if out.solved else "tree exhausted"))
     out.trace = bounds.trace
     return out
 
@@ -142,11 +152,23 @@ def _stage_limit(status: str) -> str | None:
     return {"budget": "budget", "capped": "memory"}.get(status)
 
 
+class _Reporter:
+    """Events of one search, with its elapsed time, skeletons tried and best cost."""
+
+    def __init__(self, progress: Progress, t0: float, out: SearchOutcome) -> None:
+        self.progress, self.t0, self.out = progress, t0, out
+
+    def __call__(self, kind: str, skeleton: str, detail: str = "") -> None:
+        best = self.out.solved[0].cost if self.out.solved else math.nan
+        self.progress(Event(kind, time.perf_counter() - self.t0, skeleton, detail, self.out.stats.skeletons, best))
+
+
 def _evaluate(problem: Problem, bounds: PrefixBounds, skeleton: Skeleton, options: SolveOptions,
-              deadline: float) -> Solution:
+              deadline: float, report: _Reporter) -> Solution:
     """Keyframes of the whole skeleton; if infeasible, the prefix it blames; else the path."""
     bound = bounds.keyframes(skeleton)
     if bound.feasible:
+        report("path", str(skeleton))
         return refined_path(problem, bound, options, deadline)
     reason, i = bound.reason(), bound.blame
     if not bound.stopped and i is not None and i < len(skeleton) - 1:

@@ -14,6 +14,7 @@ spot) while b5 still stands on the spot, after any moves of other boxes).
 from __future__ import annotations
 
 from collections import Counter
+from collections.abc import Callable
 from dataclasses import replace
 
 import numpy as np
@@ -31,9 +32,11 @@ Prefix = tuple[Action, ...]
 class PrefixBounds:
     """The cache of keyframe bounds by action prefix, and the set of pruned prefixes."""
 
-    def __init__(self, problem: Problem, options: SolveOptions, deadline: float) -> None:
+    def __init__(self, problem: Problem, options: SolveOptions, deadline: float,
+                 report: Callable[[str, str], None] | None = None) -> None:
         nlp = replace(options.nlp, max_iter=min(options.nlp.max_iter, options.search_keyframe_iter))
         self.problem, self.options, self.deadline = problem, replace(options, nlp=nlp), deadline
+        self.report = report or (lambda kind, skeleton: None)
         self.cache: dict[Prefix, KeyframeBound] = {}
         self.refined: Counter[Prefix] = Counter()
         self.pruned: set[Prefix] = set()
@@ -45,6 +48,7 @@ class PrefixBounds:
         """The bound of skeleton (a prefix or complete), solved on first request only."""
         key = skeleton.actions
         if key not in self.cache:
+            self.report("keyframes", str(skeleton))
             self.refined[key] += 1
             bound = keyframe_bound(self.problem, skeleton, self.options, self._warm_start(key), self.deadline)
             self.cache[key] = bound

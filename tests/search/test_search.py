@@ -1,6 +1,8 @@
 """The tree search: symbolic order on tiny domains (exact), the open-node cap, pruning
 (an infeasible prefix is refined once and nothing below it ever is), ranking by cost,
-budget and seed behaviour on the blocked lab (a point robot: every solve is fast)."""
+budget and seed behaviour on the blocked lab (a point robot, but each of its path programs
+takes about 4 s: the solves with the default options and with top_k=2 are shared through
+the session's `solved`, see tests/conftest.py)."""
 
 from __future__ import annotations
 
@@ -10,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from cli_in_process import lgp_cli
 
 import lgp
 from lgp.logic.pddl_reader import load_task
@@ -88,8 +91,9 @@ def ranked(blocked):  # type: ignore[no-untyped-def]
 
     check_start(blocked)
     # without round trips (tested on their own above): their re-placements would be more
-    # skeletons to rank, found before the pruned subtree's nodes come up to be skipped
-    return tree_search(blocked, lgp.SolveOptions(top_k=3, round_trips=0), time.perf_counter())
+    # skeletons to rank, found before the pruned subtree's nodes come up to be skipped;
+    # top_k=2: the third solution (4 s more) prunes and skips nothing that these tests check
+    return tree_search(blocked, lgp.SolveOptions(top_k=2, round_trips=0), time.perf_counter())
 
 
 def test_an_infeasible_prefix_is_refined_once_and_nothing_below_it_ever(ranked) -> None:  # type: ignore[no-untyped-def]
@@ -122,14 +126,15 @@ def test_solved_skeletons_are_ranked_by_path_cost(ranked) -> None:  # type: igno
         "pick(r,plug,shelf) ; place(r,plug,floor) ; pick(r,box,table) ; place(r,box,shelf)"}
 
 
-def test_result_lists_solved_then_failed_candidates(blocked) -> None:  # type: ignore[no-untyped-def]
-    result = lgp.solve(blocked, lgp.SolveOptions(top_k=2))
+def test_result_lists_solved_then_failed_candidates(solved) -> None:  # type: ignore[no-untyped-def]
+    result = solved(BLOCKED, top_k=2)
     assert result.status == "solved" and result.best is result.candidates[0]
     statuses = [c.status for c in result.candidates]
     assert statuses[:2] == ["solved", "solved"] and "infeasible" in statuses[2:]
     assert result.search["first_s"] is not None and result.search["skeletons"] >= 3
 
 
+@pytest.mark.timing
 @pytest.mark.parametrize("budget", [1.0, 2.0])
 def test_the_budget_is_kept_within_ten_percent(blocked, budget: float) -> None:  # type: ignore[no-untyped-def]
     lgp.solve(blocked)  # robot, imports loaded
@@ -146,18 +151,23 @@ def test_no_time_for_anything_is_a_budget_result(blocked) -> None:  # type: igno
     assert "budget" in result.reason
 
 
-def test_the_same_seed_gives_the_same_result_and_another_seed_another_path(blocked) -> None:  # type: ignore[no-untyped-def]
-    runs = [lgp.solve(blocked, lgp.SolveOptions(top_k=2, seed=s)) for s in (3, 3, 4)]
-    a, b, c = runs
+def test_the_same_seed_gives_the_same_result_and_another_seed_another_path(blocked, solved) -> None:  # type: ignore
+    """A fresh solve repeats the session's earlier one of the same options (seed 0, two
+    solutions: five skeletons tried); seed 4 finds the first solution's skeleton on another
+    path. (Each path program takes 4 s here: seed 4 is asked for one solution only.)"""
+    a, b = solved(BLOCKED, top_k=2), lgp.solve(blocked, lgp.SolveOptions(top_k=2, seed=0))
     assert [str(x.skeleton) for x in a.candidates] == [str(x.skeleton) for x in b.candidates]
     assert [x.status for x in a.candidates] == [x.status for x in b.candidates]
     assert np.array_equal(a.best.trajectory.q, b.best.trajectory.q)
-    assert not np.array_equal(a.best.trajectory.q, c.best.trajectory.q)
+    first, other = solved(BLOCKED).best, lgp.solve(blocked, lgp.SolveOptions(seed=4)).best
+    assert str(first.skeleton) == str(other.skeleton)
+    assert not np.array_equal(first.trajectory.q, other.trajectory.q)
 
 
-def test_a_length_limit_below_the_shortest_plan_is_infeasible_not_an_error(blocked) -> None:  # type: ignore[no-untyped-def]
+def test_a_length_limit_below_the_shortest_plan_is_a_length_limit_not_infeasible(blocked) -> None:  # type: ignore[no-untyped-def]
     result = lgp.solve(blocked, lgp.SolveOptions(max_length=1))
-    assert result.status == "infeasible" and "within 1 actions" in result.reason
+    assert result.status == "length-limit"
+    assert result.reason.startswith("no plan of at most 1 actions (--max-length 1) reaches the goal")
 
 
 def test_a_cached_feasible_prefix_warm_starts_the_skeletons_below_it(blocked) -> None:  # type: ignore[no-untyped-def]
@@ -175,31 +185,28 @@ def test_a_cached_feasible_prefix_warm_starts_the_skeletons_below_it(blocked) ->
     assert bounds._warm_start(sk.actions[:1]) is None  # nothing shorter is cached
 
 
-def test_a_hit_open_node_cap_is_reported(blocked, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
-    import subprocess
-    import sys
+def test_a_hit_open_node_cap_is_reported(tmp_path: Path) -> None:
+    """In the search figures of the result (its JSON) and in what `lgp solve` prints."""
+    import json
 
-    result = lgp.solve(blocked, lgp.SolveOptions(max_open=2))
-    assert result.search["dropped"] > 0 and result.search["open_peak"] <= 3
-    proc = subprocess.run([sys.executable, "-m", "lgp.cli", "solve", str(BLOCKED), "--max-open", "2"],
-                          capture_output=True, text=True, cwd=tmp_path, check=False)
+    out = tmp_path / "r.json"
+    proc = lgp_cli("solve", BLOCKED, "--max-open", "2", "--json", out, cwd=tmp_path)
+    search = json.loads(out.read_text())["search"]
+    assert search["dropped"] > 0 and search["open_peak"] <= 3
     assert "open-node cap hit" in proc.stdout, proc.stdout
 
 
 def test_bench_prints_the_search_figures(tmp_path: Path) -> None:
-    import subprocess
-    import sys
-
-    proc = subprocess.run([sys.executable, "-m", "lgp.cli", "bench", str(BLOCKED), "--repeat", "1", "--seeds", "2"],
-                          capture_output=True, text=True, cwd=tmp_path, check=False, timeout=300)
+    proc = lgp_cli("bench", BLOCKED, "--repeat", "1", "--seeds", "2", cwd=tmp_path)  # solves in a fresh process
     assert proc.returncode == 0, proc.stderr
     head, row = proc.stdout.splitlines()[:2]
     for column in ("solved", "first", "best", "keyframes", "path", "tried", "kf-progs", "pruned", "peak MB",
-                   "seeds 0..1"):
+                   "load", "reload", "seeds 0..1"):
         assert column in head
     cells = row.split()
-    assert cells[0] == "lab_blocked" and cells[1] == "2/2" and float(cells[2]) > 0 and float(cells[-1]) > 50
-    assert int(cells[-2]) >= 1  # the shortest skeleton is refuted and pruned
+    assert cells[0] == "lab_blocked" and cells[1] == "2/2" and float(cells[2]) > 0 and float(cells[-3]) > 50
+    assert int(cells[-4]) >= 1  # the shortest skeleton is refuted and pruned
+    assert float(cells[-2]) > float(cells[-1]) > 0  # a fresh process's load, then a load again (parsers built)
 
 
 def test_bench_counts_the_runs_that_fail(tmp_path: Path) -> None:
@@ -229,16 +236,16 @@ def test_every_node_bounds_prune_before_expanding_and_refine_each_prefix_once(bl
     assert pruned and not any(q[: len(p)] == p and q != p for p in pruned for q in prefixes[prefixes.index(p) + 1:])
 
 
-def test_a_learned_conflict_prunes_siblings_that_repeat_it(blocked) -> None:  # type: ignore[no-untyped-def]
+def test_a_learned_conflict_prunes_siblings_that_repeat_it(solved) -> None:  # type: ignore[no-untyped-def]
     """place(r,box,shelf) fails while the plug still fills the shelf: the conflict (that action,
     the plug unmoved) prunes the skeletons that only move the box around first, unsolved, and
-    not the ones that move the plug away."""
-    from lgp.search.anytime import tree_search
-
-    out = tree_search(blocked, lgp.SolveOptions(), time.perf_counter())
-    tried = [str(s.skeleton) for s in out.failed + out.solved]
-    assert out.stats.conflicts >= 1 and out.stats.learned_skips >= 1
+    not the ones that move the plug away. (The default solve: its candidates are the solved
+    skeleton, then the failed one; the search tried two.)"""
+    result = solved(BLOCKED)
+    search = result.search
+    tried = [str(s.skeleton) for s in result.candidates[1:] + result.candidates[:1]]
+    assert search["conflicts"] >= 1 and search["learned_skips"] >= 1
     # without the conflict, the box's moves to the floor or back onto the table came first (f = 4)
     assert tried == ["pick(r,box,table) ; place(r,box,shelf)",
                      "pick(r,plug,shelf) ; place(r,plug,floor) ; pick(r,box,table) ; place(r,box,shelf)"]
-    assert out.solved and out.stats.skeletons == 2
+    assert result.status == "solved" and search["skeletons"] == 2
