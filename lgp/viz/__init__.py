@@ -1,13 +1,17 @@
-"""Meshcat views of a solver result dict: a self-contained HTML animation, or a live view.
+"""Meshcat views of a solver result: a self-contained HTML animation, or a live view.
 
     from lgp.viz import close, show, write_html
-    write_html(result, "out/seed_lab.html")      # one file, opens offline in any browser
-    vis = show(result)                           # live view in a local meshcat server
-    close(vis)                                   # stop that server
+    write_html(result, "out/seed_lab.html", problem=problem)   # one file, opens offline in any browser
+    vis = show(result, problem=problem)                        # live view in a local meshcat server
+    close(vis)                                                 # stop that server
 
-The drawable content itself is `lgp.viz.scene_view.scene_view(result)`.  Nothing else in lgp
-imports this package, and importing it loads neither meshcat nor pinocchio: the names below
-are resolved on first use.
+`result` is a `Result` of `lgp.solve` or a `Solution` (with the `problem` they solve), or a result
+dict (lgp.io.result_json, e.g. read from `lgp solve --json`: no problem needed). The view draws the
+robots (a marker on the gripper of one too small to see), the objects, the supports (the goal ones
+green), frames the task with the camera, and captions the action under way (lgp.viz.captions). The
+drawable content itself is `lgp.viz.scene_view.scene_view(result_dict)`. Nothing else in lgp but the
+CLI imports this package, and importing it loads neither meshcat nor pinocchio: the names below are
+resolved on first use.
 """
 
 from __future__ import annotations

@@ -6,6 +6,7 @@ from typing import Any
 
 import numpy as np
 
+from lgp.viz.camera import frame_task, set_camera
 from lgp.viz.errors import VizError
 from lgp.viz.poses import is_constant, xyzquat_matrix
 from lgp.viz.scene_view import SceneView
@@ -15,10 +16,13 @@ FPS = 30
 
 
 def draw_scene(vis: Any, view: SceneView, grid: bool = True) -> None:
-    """Set every body's parts and its pose at the first trajectory point; show the floor grid if `grid`."""
+    """Set every body's parts and its pose at the first trajectory point, frame the task with the
+    camera; show the floor grid if `grid`."""
     import meshcat.geometry as mg
 
     vis["/Grid"].set_property("visible", bool(grid))
+    vis["/Axes"].set_property("visible", False)  # its 0.5 m lines at the origin look like a robot part
+    set_camera(vis, frame_task(view))
     for path, body in view.bodies.items():
         for part in body.parts:
             node = vis[path][part.name]

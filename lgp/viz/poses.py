@@ -17,9 +17,9 @@ def xyzquat_rows(poses: Any, what: str) -> np.ndarray:
     norms = np.linalg.norm(rows[:, 3:], axis=1)
     if np.any(norms < 1e-12):
         raise VizError(f"{what}: a quaternion is zero")
-    rows = rows.copy()
-    rows[:, 3:] /= norms[:, None]
-    return rows
+    out: np.ndarray = rows.copy()
+    out[:, 3:] /= norms[:, None]
+    return out
 
 
 def xyzquat_matrix(pose: np.ndarray) -> np.ndarray:

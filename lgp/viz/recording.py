@@ -67,15 +67,17 @@ lgpCommands.forEach(function (b64) {{
   viewer.handle_command_bytearray(bytes);
 }});
 </script>
+{overlay}
 </body>
 </html>
 """
 
 
-def standalone_html(commands: list[bytes], title: str = "lgp") -> str:
-    """One HTML page, with no external resources, that replays `commands` into a meshcat viewer."""
+def standalone_html(commands: list[bytes], title: str = "lgp", overlay: str = "") -> str:
+    """One HTML page, with no external resources, that replays `commands` into a meshcat viewer;
+    `overlay` (HTML, e.g. lgp.viz.captions.caption_overlay) follows it and may use its `viewer`."""
     packed = ",\n".join(f'"{base64.b64encode(c).decode("ascii")}"' for c in commands)
-    return _PAGE.format(title=html.escape(title), viewer=viewer_script(), commands=packed)
+    return _PAGE.format(title=html.escape(title), viewer=viewer_script(), commands=packed, overlay=overlay)
 
 
 def external_references(page: str) -> list[str]:

@@ -23,7 +23,7 @@ def geometry_parts(gobj: Any) -> tuple[Part, ...]:
 
     g = gobj.geometry
     if isinstance(g, coal.Box):
-        return (box_part(2.0 * np.asarray(g.halfSide)),)
+        return (box_part((2.0 * np.asarray(g.halfSide)).tolist()),)
     if isinstance(g, coal.Sphere):
         return (sphere_part(g.radius),)
     if isinstance(g, coal.Cylinder):
@@ -62,7 +62,7 @@ def _current(mesh: Any) -> Any:
 def _mesh_file_geometry_class() -> type:
     import meshcat.geometry as mg
 
-    class MeshFileGeometry(mg.MeshGeometry):  # type: ignore[misc]
+    class MeshFileGeometry(mg.MeshGeometry):
         def lower(self, object_data: Any) -> dict[str, Any]:
             return dict(super().lower(object_data), type="_meshfile_geometry")
 

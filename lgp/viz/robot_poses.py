@@ -16,6 +16,7 @@ import numpy as np
 from lgp.viz.bodies import Body, Part
 from lgp.viz.errors import VizError
 from lgp.viz.poses import xyzquat_rows
+from lgp.viz.robot_marker import gripper_placement, gripper_poses, marker_parts, needs_marker
 from lgp.viz.robot_meshes import geometry_parts
 
 
@@ -95,12 +96,18 @@ def joint_parts(geom: Any) -> dict[int, list[Part]]:
 
 def robot_bodies(name: str, spec: dict[str, Any], models: tuple[Any, Any], q: np.ndarray,
                  material: Any) -> dict[str, Body]:
-    """One body per joint carrying geometry, keyed by meshcat path ``robots/<name>/<joint>``."""
+    """One body per joint carrying geometry, keyed by meshcat path ``robots/<name>/<joint>``, and a
+    marker on the gripper frame (``robots/<name>/marker``) when that geometry is too small to see."""
     model, geom = models
     base = xyzquat_rows([spec.get("base", [0, 0, 0, 0, 0, 0, 1])], f"robot {name}: base")[0]
     poses = joint_poses(model, base, model_order(name, spec, model, q))
-    return {f"robots/{safe_name(name)}/{safe_name(model.names[j])}": Body(tuple(parts), material, poses[j])
-            for j, parts in joint_parts(geom).items()}
+    out = {f"robots/{safe_name(name)}/{safe_name(model.names[j])}": Body(tuple(parts), material, poses[j])
+           for j, parts in joint_parts(geom).items()}
+    if needs_marker(geom):
+        joint, placement = gripper_placement(name, spec, model)
+        out[f"robots/{safe_name(name)}/marker"] = Body(marker_parts(), material,
+                                                       gripper_poses(poses, joint, placement))
+    return out
 
 
 def safe_name(name: str) -> str:

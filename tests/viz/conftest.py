@@ -93,3 +93,14 @@ def _no_meshcat_server_left() -> Iterator[None]:
     for proc in left:  # do not leak into the other tests either
         proc.kill()
     assert not left, f"meshcat servers left running: {[p.pid for p in left]}"
+
+
+@pytest.fixture(scope="session")
+def seed_lab() -> tuple[Any, Any]:
+    """(Problem, Result) of the bundled seed lab, solved once (about 0.5 s)."""
+    import lgp
+
+    problem = lgp.load(REPO / "models" / "seed_lab")
+    result = lgp.solve(problem)
+    assert result.status == "solved", result.reason
+    return problem, result

@@ -47,13 +47,15 @@ def test_point_robot_html(point_result: dict[str, Any], tmp_path: Path, meshcat_
     assert time.perf_counter() - start < 5.0
     assert path == tmp_path / "out" / "point.html"
     clips = _clips(_check_standalone(path, 1_500_000))
-    assert set(clips) == {"/meshcat/robots/point/y", "/meshcat/objects/box"}  # the post does not move
+    # the post does not move; the point robot's 1 cm sphere gets a marker on its gripper frame
+    assert set(clips) == {"/meshcat/robots/point/y", "/meshcat/robots/point/marker", "/meshcat/objects/box"}
     keys = clips["/meshcat/objects/box"][".position"]
     assert len(keys) == 31 and keys[0]["time"] == 0.0
     assert keys[-1]["time"] == pytest.approx(3.0 * FPS)
     assert keys[-1]["value"] == pytest.approx([0.8, 0.5, 0.02], abs=1e-6)
     gripper = clips["/meshcat/robots/point/y"][".position"]
     assert gripper[-1]["value"] == pytest.approx([0.8, 0.5, 0.02], abs=1e-6)  # base z = 0.02 applied
+    assert clips["/meshcat/robots/point/marker"][".position"] == gripper
     assert meshcat_servers() == []
 
 

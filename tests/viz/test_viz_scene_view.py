@@ -11,7 +11,7 @@ import pytest
 from lgp.viz.errors import VizError
 from lgp.viz.poses import xyzquat_matrix
 from lgp.viz.primitives import shape_parts
-from lgp.viz.scene_view import MOVABLE_COLORS, STATIC_COLOR, scene_view
+from lgp.viz.scene_view import MOVABLE_COLORS, STATIC_COLORS, scene_view
 
 
 def test_point_robot_bodies(point_result: dict[str, Any]) -> None:
@@ -22,7 +22,7 @@ def test_point_robot_bodies(point_result: dict[str, Any]) -> None:
     assert np.allclose(gripper.poses[:, :2], q) and np.allclose(gripper.poses[:, 2], 0.02)
     assert [p.name for p in gripper.parts] == ["gripper_0_sphere"]
     assert view.bodies["objects/box"].material.color in MOVABLE_COLORS
-    assert view.bodies["objects/post"].material.color == STATIC_COLOR
+    assert view.bodies["objects/post"].material.color == STATIC_COLORS[0]
 
 
 def test_joint_order_follows_the_result(point_result: dict[str, Any]) -> None:
