@@ -38,7 +38,7 @@ class SolveOptions(RefineOptions):
 
     def __post_init__(self) -> None:
         super().__post_init__()
-        number("budget_s", self.budget_s, 0.0)
+        number("budget_s", self.budget_s, 0.0, infinite=True)
         number("top_k", self.top_k, 1, 10**6, integer=True)
         number("max_length", self.max_length, 0, 10**4, integer=True, none=True)
         number("extra_length", self.extra_length, 0, 10**4, integer=True)

@@ -24,7 +24,8 @@ def _kept(problem, budget: float) -> None:  # type: ignore[no-untyped-def]
     took = time.perf_counter() - t0
     assert took <= 1.1 * budget + 0.05, f"{problem.name} at --budget {budget}: {took:.3f} s ({result.status})"
     if result.status != "solved":
-        assert result.status == "budget" and result.reason.startswith(f"budget of {budget:g} s spent"), result.reason
+        assert result.status == "budget", result.reason
+        assert result.reason.startswith(f"budget of {budget:g} s spent"), result.reason
 
 
 @pytest.mark.timing

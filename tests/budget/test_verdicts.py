@@ -49,14 +49,17 @@ def test_the_memory_cap_is_reported_as_capped_with_its_value(tower7) -> None:  #
 def test_an_open_list_cap_that_dropped_nodes_is_capped_not_infeasible(blocked) -> None:  # type: ignore[no-untyped-def]
     result = lgp.solve(blocked, lgp.SolveOptions(max_open=1))  # the plug-moving prefix is dropped
     assert result.status == "capped"
-    assert result.reason.startswith("open list capped at 1 nodes (max_open): 3 nodes dropped unsearched; first tried")
+    assert result.reason.startswith("open list capped at 1 nodes (max_open): 3 nodes dropped unsearched; "
+                                    "first tried")
     assert result.search["exhausted"] and result.search["dropped"] == 3
 
 
 def test_every_short_skeleton_failing_is_a_length_limit_naming_it(blocked) -> None:  # type: ignore[no-untyped-def]
-    result = lgp.solve(blocked, lgp.SolveOptions(extra_length=0))  # the box-only plans fail: the plug is in the way
+    # the box-only plans fail: the plug is in the way
+    result = lgp.solve(blocked, lgp.SolveOptions(extra_length=0))
     assert result.status == "length-limit"
-    assert "every skeleton of at most 2 actions (the shortest plan's 2 + extra_length 0) failed" in result.reason
+    assert ("every skeleton of at most 2 actions (the shortest plan's 2 + extra_length 0) failed"
+            in result.reason)
     assert "longer ones were not searched" in result.reason
 
 
@@ -83,7 +86,8 @@ def _move_shelf(text: str, x: float) -> str:
         if re.match(r"\s*(shelf|shelf_top):", line):
             line = re.sub(r"pose: \[\s*[-\d.]+", f"pose: [{x}", line)
         if re.match(r"\s*shelf:\s*\{.*region", line):
-            line = re.sub(r"region: \[\s*[-\d.]+,\s*([-\d.]+),\s*[-\d.]+", lambda m: f"region: [{x - 0.1}, {m.group(1)}, {x + 0.1}", line)
+            line = re.sub(r"region: \[\s*[-\d.]+,\s*([-\d.]+),\s*[-\d.]+",
+                          lambda m: f"region: [{x - 0.1}, {m.group(1)}, {x + 0.1}", line)
         out.append(line)
     return "\n".join(out) + "\n"
 
@@ -112,9 +116,9 @@ def test_bad_options_are_one_line_exit_2_and_write_nothing(argv, message, tmp_pa
     assert not out.exists()
 
 
-@pytest.mark.parametrize("kwargs", [{"top_k": 0}, {"prefix_bounds": "every_node"}, {"keyframe_hessian": "flat"},
-                                    {"homotopy": "on"}, {"max_open": 0}, {"budget_s": float("inf")},
-                                    {"seed": 1.5}, {"max_length": -1}])
+@pytest.mark.parametrize("kwargs", [{"top_k": 0}, {"prefix_bounds": "every_node"},
+                                    {"keyframe_hessian": "flat"}, {"homotopy": "on"}, {"max_open": 0},
+                                    {"budget_s": float("inf")}, {"seed": 1.5}, {"max_length": -1}])
 def test_bad_options_in_the_api_raise_an_option_error_naming_the_option(kwargs) -> None:  # type: ignore[no-untyped-def]
     (name, _), = kwargs.items()
     with pytest.raises(lgp.LgpError, match=rf"^{name} = "):

@@ -130,7 +130,8 @@ def test_a_dead_worker_is_an_error_record_and_the_batch_goes_on(tmp_path: Path,
     assert "seed_lab (seed 0): worker killed by SIGSEGV; solving it once more" in proc.stderr
     by_path = {d["path"]: d for d in records(out)}
     assert by_path[RELAY]["status"] == "solved"
-    assert by_path[LAB]["status"] == "error" and by_path[LAB]["reason"] == "worker killed by SIGSEGV (2 times, no result)"
+    assert by_path[LAB]["status"] == "error"
+    assert by_path[LAB]["reason"] == "worker killed by SIGSEGV (2 times, no result)"
     monkeypatch.delenv(CRASH_ENV)
     rerun = batch(LAB, RELAY, "--out", "r.jsonl", cwd=tmp_path)
     assert rerun.returncode == 1 and "0/0 solved (2 already in" in rerun.stdout
@@ -169,19 +170,22 @@ def _alive(pid: int) -> bool:
 def test_a_second_batch_is_refused_and_kill_9_then_rerun_leaves_one_line_each(tmp_path: Path) -> None:
     out = tmp_path / "r.jsonl"
     env = {k: v for k, v in os.environ.items() if k != CRASH_ENV}
-    cmd = [sys.executable, "-m", "lgp.cli", "batch", RELAY, SLOW, "--budget", "120", "--jobs", "2", "--out", str(out)]
+    cmd = [sys.executable, "-m", "lgp.cli", "batch", RELAY, SLOW, "--budget", "120", "--jobs", "2",
+           "--out", str(out)]
     first = subprocess.Popen(cmd, cwd=tmp_path, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     workers: set[int] = set()
     try:
         deadline = time.monotonic() + 60
         while not out.is_file() or out.read_bytes().count(b"\n") < 1:  # RELAY is done, SLOW runs
-            assert first.poll() is None and time.monotonic() < deadline, "the batch ended before its slow problem"
+            assert first.poll() is None and time.monotonic() < deadline, \
+                "the batch ended before its slow problem"
             time.sleep(0.05)
         before = out.read_bytes()
         second = batch(RELAY, SLOW, "--out", out, cwd=tmp_path)
         assert second.returncode == 2 and out.read_bytes() == before
         assert [line for line in second.stderr.splitlines() if "locked" in line] == [
-            f"lgp: error: {out}: locked by another batch writing to it (wait for it, or choose another --out)"]
+            (f"lgp: error: {out}: locked by another batch writing to it "
+             "(wait for it, or choose another --out)")]
         workers = _descendants(first.pid)
         assert workers, "the batch runs its problems in processes of its own"
         first.send_signal(signal.SIGKILL)

@@ -47,17 +47,20 @@ def scheduler(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
     env = {k: v for k, v in os.environ.items() if k != CRASH_ENV}
     env["DASK_DISTRIBUTED__SCHEDULER__ALLOWED_FAILURES"] = "0"
     log = (folder / "dask.log").open("w")
-    started = [subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1",
-                                 "--port", "0", "--no-dashboard", "--scheduler-file", str(info),
-                                 "--idle-timeout", "300"], cwd=folder, env=env, stdout=log, stderr=log)]
+    started = [subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_scheduler",
+                                 "--host", "127.0.0.1", "--port", "0", "--no-dashboard",
+                                 "--scheduler-file", str(info), "--idle-timeout", "300"],
+                                cwd=folder, env=env, stdout=log, stderr=log)]
     try:
         deadline = time.monotonic() + 60
         while not info.is_file() or not info.read_text().strip().endswith("}"):
-            assert started[0].poll() is None and time.monotonic() < deadline, (folder / "dask.log").read_text()
+            alive = started[0].poll() is None and time.monotonic() < deadline
+            assert alive, (folder / "dask.log").read_text()
             time.sleep(0.1)
         address = json.loads(info.read_text())["address"]
-        started += [subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_worker", address, "--nthreads", "1",
-                                      "--no-nanny", "--no-dashboard", "--host", "127.0.0.1"],
+        started += [subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_worker", address,
+                                      "--nthreads", "1", "--no-nanny", "--no-dashboard",
+                                      "--host", "127.0.0.1"],
                                      cwd=folder, env=env, stdout=log, stderr=log) for _ in range(2)]
         with distributed.Client(address, timeout=30) as client:
             client.wait_for_workers(2, timeout=60)

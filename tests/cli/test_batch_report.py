@@ -40,7 +40,8 @@ def test_the_report_is_one_page_with_four_plots_and_a_row_per_problem(results: P
     images = re.findall(r'<img alt="([^"]+)" src="data:image/png;base64,([^"]+)">', page)
     assert [alt for alt, _ in images] == [
         "Success rate per problem", "Time to the first certified solution (all tasks)",
-        "Cost of the best solution per problem", "Stage times of the best skeleton (median over solved seeds)"]
+        "Cost of the best solution per problem",
+        "Stage times of the best skeleton (median over solved seeds)"]
     assert all(base64.b64decode(png).startswith(b"\x89PNG") and len(png) > 5000 for _, png in images)
     assert not re.search(r'(src|href)="(?!data:)', page)  # nothing to fetch: no file, no network
     rows = dict(re.findall(r"<tr><td>(\w+)</td>(.*?)</tr>", page))

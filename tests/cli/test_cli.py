@@ -1,8 +1,10 @@
-"""`lgp solve` end to end, as a user runs it: a subprocess, its exit code, stdout and stderr.
+"""`lgp solve` end to end, as a user runs it: its exit code, stdout and stderr.
 
 Exit codes (DESIGN.md): 0 solved and certified; 1 no solution, with the reason; 2 bad input,
 one line `lgp: error: FILE[:LINE]: what`, never a traceback. Variants of the seed lab are
-copies in tmp_path (with models/robots beside them) edited one line at a time.
+copies in tmp_path (with models/robots beside them) edited one line at a time. Two runs go
+through the installed console script in a subprocess (a solve, a bad input); the others call
+`lgp.cli.main` in this process (tests/cli_in_process.py), which saves a second of start-up each.
 """
 
 from __future__ import annotations
@@ -14,13 +16,22 @@ from collections.abc import Callable
 from pathlib import Path
 
 import pytest
+from cli_in_process import lgp_cli
 
 REPO = Path(__file__).resolve().parents[2]
 SEED_LAB = REPO / "models" / "seed_lab"
 
 
 def lgp_solve(*args: str | Path, cwd: Path) -> subprocess.CompletedProcess[str]:
-    cmd = [sys.executable, "-m", "lgp.cli", "solve", *map(str, args)]
+    """`lgp solve ARGS...` in this process."""
+    return lgp_cli("solve", *args, cwd=cwd)
+
+
+def console_script(*args: str | Path, cwd: Path) -> subprocess.CompletedProcess[str]:
+    """`lgp ARGS...` by the console script installed beside this interpreter, in a subprocess."""
+    script = Path(sys.executable).with_name("lgp")
+    assert script.is_file(), f"no console script {script}: pip install -e ."
+    cmd = [str(script), *map(str, args)]
     return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=120, check=False)
 
 
@@ -54,22 +65,23 @@ def assert_input_error(proc: subprocess.CompletedProcess[str], where: str, *word
 
 
 @pytest.fixture(scope="module")
-def solved(tmp_path_factory: pytest.TempPathFactory) -> tuple[subprocess.CompletedProcess[str], dict]:
+def script_solve(tmp_path_factory: pytest.TempPathFactory) -> tuple[subprocess.CompletedProcess[str], dict]:
+    """The console script in a subprocess: the seed lab solved, its result JSON written."""
     out = tmp_path_factory.mktemp("solve") / "out.json"
-    proc = lgp_solve(SEED_LAB, "--json", out, cwd=out.parent)
+    proc = console_script("solve", SEED_LAB, "--json", out, cwd=out.parent)
     return proc, json.loads(out.read_text()) if out.exists() else {}
 
 
-def test_solve_seed_lab_exits_0_and_reports(solved: tuple) -> None:
-    proc, _ = solved
+def test_solve_seed_lab_exits_0_and_reports(script_solve: tuple) -> None:
+    proc, _ = script_solve
     assert proc.returncode == 0, proc.stderr
     assert proc.stderr == ""
     assert "pick(r,box,table) ; place(r,box,shelf)" in proc.stdout
     assert "certificate holds" in proc.stdout
 
 
-def test_solve_json_has_the_design_keys(solved: tuple) -> None:
-    _, data = solved
+def test_solve_json_has_the_design_keys(script_solve: tuple) -> None:
+    _, data = script_solve
     assert data["problem"] == "seed_lab"
     assert data["status"] == "solved"
     assert data["skeleton"] == [["pick", "r", "box", "table"], ["place", "r", "box", "shelf"]]
@@ -127,8 +139,9 @@ def test_undefined_predicate_in_goal(make_lab: Callable[..., Path], tmp_path: Pa
 
 
 def test_missing_problem_folder(tmp_path: Path) -> None:
+    """The console script in a subprocess: exit 2 and one line on stderr, no traceback."""
     missing = tmp_path / "no_such_lab"
-    assert_input_error(lgp_solve(missing, cwd=tmp_path), str(missing))
+    assert_input_error(console_script("solve", missing, cwd=tmp_path), str(missing))
 
 
 def test_missing_scene_file(make_lab: Callable[..., Path], tmp_path: Path) -> None:
@@ -154,7 +167,8 @@ def test_start_in_collision(make_lab: Callable[..., Path], tmp_path: Path) -> No
     """Seed Problem 2: a start inside the disc is refused before any refinement."""
     lab = make_lab()
     replace_once(lab / "scene.yaml", "start: [0.1, 0.1]", "start: [0.5, 0.45]")
-    assert_input_error(lgp_solve(lab, cwd=tmp_path), f"{lab / 'scene.yaml'}:7:", "collision", "disc")  # its start
+    # its start
+    assert_input_error(lgp_solve(lab, cwd=tmp_path), f"{lab / 'scene.yaml'}:7:", "collision", "disc")
 
 
 def test_scene_yaml_syntax_error_names_line(make_lab: Callable[..., Path], tmp_path: Path) -> None:
@@ -167,7 +181,8 @@ def test_scene_yaml_syntax_error_names_line(make_lab: Callable[..., Path], tmp_p
 def test_box_with_two_sizes(make_lab: Callable[..., Path], tmp_path: Path) -> None:
     lab = make_lab()
     replace_once(lab / "scene.yaml", "size: [0.04, 0.04, 0.04]", "size: [0.04, 0.04]")
-    assert_input_error(lgp_solve(lab, cwd=tmp_path), f"{lab / 'scene.yaml'}:14:", "objects.box.size", "3 numbers")
+    assert_input_error(lgp_solve(lab, cwd=tmp_path), f"{lab / 'scene.yaml'}:14:", "objects.box.size",
+                       "3 numbers")
 
 
 def test_refinement_names_an_action_the_domain_lacks(make_lab: Callable[..., Path], tmp_path: Path) -> None:
@@ -207,7 +222,8 @@ def test_unreachable_goal_exits_1_and_says_why(make_lab: Callable[..., Path], tm
     # holding(r, box) and on(box, shelf) never hold together in this domain:
     assert not any({"holding", "on shelf"} <= s for s in _reachable_states())
     lab = make_lab()
-    replace_once(lab / "problem.pddl", "(:goal (on box shelf))", "(:goal (and (holding r box) (on box shelf)))")
+    replace_once(lab / "problem.pddl", "(:goal (on box shelf))",
+                 "(:goal (and (holding r box) (on box shelf)))")
     out = tmp_path / "out.json"
     proc = lgp_solve(lab, "--json", out, cwd=tmp_path)
     assert proc.returncode == 1, (proc.stdout, proc.stderr)

@@ -18,6 +18,7 @@ def test_no_adjacent_pair_survives_without_an_srdf() -> None:
     spec = RobotSpec("g", "gantry", str(GANTRY), None, np.eye(4), None, "tcp")
     robot = load_robot(spec)
     objs, parents = robot.geometry.geometryObjects, robot.model.parents
-    pairs = [(objs[cp.first].parentJoint, objs[cp.second].parentJoint) for cp in robot.geometry.collisionPairs]
+    pairs = [(objs[cp.first].parentJoint, objs[cp.second].parentJoint)
+             for cp in robot.geometry.collisionPairs]
     assert pairs  # the beam against the fingers, the two fingers against each other, ...
     assert all(a != b and parents[a] != b and parents[b] != a for a, b in pairs)

@@ -44,7 +44,8 @@ KNOWN = [
     ("sphere", [0.5], at(0, 0, 0), "sphere", [0.3], at(2, 0, 0), 1.2, [0.5, 0, 0], [1.7, 0, 0], [1, 0, 0]),
     ("sphere", [0.5], at(0, 0, 0), "sphere", [0.3], at(0.6, 0, 0), -0.2, [0.5, 0, 0], [0.3, 0, 0], [1, 0, 0]),
     ("box", [1, 1, 1], at(0, 0, 0), "sphere", [0.3], at(0, 0, 1.0), 0.2, [0, 0, 0.5], [0, 0, 0.7], [0, 0, 1]),
-    ("box", [1, 1, 1], at(0, 0, 0), "sphere", [0.3], at(0, 0.7, 0), -0.1, [0, 0.5, 0], [0, 0.4, 0], [0, 1, 0]),
+    ("box", [1, 1, 1], at(0, 0, 0), "sphere", [0.3], at(0, 0.7, 0),
+     -0.1, [0, 0.5, 0], [0, 0.4, 0], [0, 1, 0]),
     (
         "box", [1, 1, 1], at(0, 0, 0), "sphere", [0.3], at(0.6, 0.6, 0),
         np.sqrt(0.02) - 0.3, [0.5, 0.5, 0], [0.6 - 0.3 / np.sqrt(2), 0.6 - 0.3 / np.sqrt(2), 0],
@@ -56,10 +57,14 @@ KNOWN = [
         "box", [1, 1, 1], at(0, 0, 0, rot_z(np.pi / 4)), "sphere", [0.1], at(1, 0, 0),
         1 - np.sqrt(0.5) - 0.1, [np.sqrt(0.5), 0, 0], [0.9, 0, 0], [1, 0, 0],
     ),
-    ("cylinder", [0.2, 1], at(0, 0, 0), "sphere", [0.1], at(0.6, 0, 0.1), 0.3, [0.2, 0, 0.1], [0.5, 0, 0.1], [1, 0, 0]),
-    ("cylinder", [0.2, 1], at(0, 0, 0), "sphere", [0.1], at(0, 0.25, 0.1), -0.05, [0, 0.2, 0.1], [0, 0.15, 0.1], [0, 1, 0]),
-    ("cylinder", [0.2, 1], at(0, 0, 0), "sphere", [0.1], at(0, 0, 0.7), 0.1, [0, 0, 0.5], [0, 0, 0.6], [0, 0, 1]),
-    ("capsule", [0.1, 0.5], at(0, 0, 0), "sphere", [0.3], at(0, 0, 1), 0.35, [0, 0, 0.35], [0, 0, 0.7], [0, 0, 1]),
+    ("cylinder", [0.2, 1], at(0, 0, 0), "sphere", [0.1], at(0.6, 0, 0.1),
+     0.3, [0.2, 0, 0.1], [0.5, 0, 0.1], [1, 0, 0]),
+    ("cylinder", [0.2, 1], at(0, 0, 0), "sphere", [0.1], at(0, 0.25, 0.1),
+     -0.05, [0, 0.2, 0.1], [0, 0.15, 0.1], [0, 1, 0]),
+    ("cylinder", [0.2, 1], at(0, 0, 0), "sphere", [0.1], at(0, 0, 0.7),
+     0.1, [0, 0, 0.5], [0, 0, 0.6], [0, 0, 1]),
+    ("capsule", [0.1, 0.5], at(0, 0, 0), "sphere", [0.3], at(0, 0, 1),
+     0.35, [0, 0, 0.35], [0, 0, 0.7], [0, 0, 1]),
 ]
 # fmt: on
 
@@ -311,6 +316,7 @@ def test_pair_distances_rejects_bad_lists():
 # timing (printed; run with -s) -------------------------------------------------------------
 
 
+@pytest.mark.timing
 @pytest.mark.parametrize("m", [100, 1000])
 def test_evaluation_time(panda, m):
     model, collision = panda
@@ -375,7 +381,8 @@ def test_ipopt_point_robot_around_cylinder(point_xy):
     length = np.linalg.norm(np.diff(path, axis=1), axis=0).sum()
     print(
         f"IPOPT {stats['return_status']}: {stats['iter_count']} iterations, {elapsed * 1e3:.0f} ms, "
-        f"{dist.narrowphase.calls} narrow-phase passes, path length {length:.4f} m, min d {distances.min():.6f} m"
+        f"{dist.narrowphase.calls} narrow-phase passes, path length {length:.4f} m, "
+        f"min d {distances.min():.6f} m"
     )
     assert stats["return_status"] == "Solve_Succeeded"
     assert stats["n_call_nlp_hess_l"] > 0  # the exact Hessian was used

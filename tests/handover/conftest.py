@@ -1,5 +1,5 @@
-"""Fixtures of the handover tests: the two-Panda problem `models/panda_handover`, its skeleton
-pick(a) ; handover(a, b) ; place(b), and that skeleton solved once per module that asks."""
+"""Fixtures of the handover tests: the two-Panda problem `models/panda_handover` and its skeleton
+pick(a) ; handover(a, b) ; place(b); the problem is the session's (`loaded`, tests/conftest.py)."""
 
 from __future__ import annotations
 
@@ -13,11 +13,11 @@ from handover_helpers import MODELS, PROBLEM, SKELETON
 
 
 @pytest.fixture(scope="module")
-def handover() -> tuple[Any, Any, list, list]:
+def handover(loaded) -> tuple[Any, Any, list, list]:  # type: ignore[no-untyped-def]
     """(problem, skeleton, switches, modes) of the handover skeleton; the world is loaded lazily."""
     import lgp
 
-    problem = lgp.load(PROBLEM)
+    problem = loaded(PROBLEM)
     skeleton = lgp.read_skeleton(SKELETON, problem)
     switches, modes = problem.modes(skeleton)
     return problem, skeleton, switches, modes

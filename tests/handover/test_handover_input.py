@@ -12,12 +12,16 @@ HANDOVER_LINE = 'handover: {switch: handover, robot: "?from", to: "?to", object:
 
 
 @pytest.mark.parametrize(("entry", "words"), [
-    ('handover: {switch: handover, robot: "?from", receiver: "?to", object: "?b"}', ("unknown key 'receiver'",)),
-    ('handover: {switch: handover, robot: "?from", object: "?b", grasp: side}', ("missing 'to'", "receiving")),
-    ('handover: {switch: handover, robot: "?from", to: "?x", object: "?b"}', ("'?x' is not a parameter of handover",)),
+    ('handover: {switch: handover, robot: "?from", receiver: "?to", object: "?b"}',
+     ("unknown key 'receiver'",)),
+    ('handover: {switch: handover, robot: "?from", object: "?b", grasp: side}',
+     ("missing 'to'", "receiving")),
+    ('handover: {switch: handover, robot: "?from", to: "?x", object: "?b"}',
+     ("'?x' is not a parameter of handover",)),
     ('handover: {switch: handover, robot: "?from", to: "?from", object: "?b"}', ("must be different",)),
     ('handover: {switch: handover, to: "?to", object: "?b"}', ("missing 'robot'", "giving")),
-    ('handover: {switch: handover, robot: "?from", to: "?to", object: "?b", grasp: hug}', ("'hug' is not one of",)),
+    ('handover: {switch: handover, robot: "?from", to: "?to", object: "?b", grasp: hug}',
+     ("'hug' is not one of",)),
 ])
 def test_bad_handover_entry(copy_handover, entry: str, words: tuple[str, ...]) -> None:  # type: ignore[no-untyped-def]
     folder: Path = copy_handover()

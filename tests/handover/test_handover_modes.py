@@ -71,7 +71,8 @@ def test_hands_may_touch_the_box_only_where_free(handover) -> None:  # type: ign
     world = problem.world
     for j in range(len(modes)):
         for ahead, behind in ((False, False), (True, True)):
-            pairs = {(p.a, p.b): p.margin for p in segment_pairs(world, switches, modes, j, 0.01, ahead, behind)}
+            pairs = {(p.a, p.b): p.margin
+                     for p in segment_pairs(world, switches, modes, j, 0.01, ahead, behind)}
             near = hand_near(switches, modes, j, ahead, behind)
             for r in ("a", "b"):
                 hand_pairs = {(link, ("object", "b1")) for link in world.hand(r)}

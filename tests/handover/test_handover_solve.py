@@ -1,18 +1,18 @@
-"""The handover skeleton solved and certified (about 6 s), checked independently with Pinocchio
-and coal; the two-action skeletons without a handover refuted at the keyframe program; the
-CLI's exit codes and result JSON for both robots."""
+"""The handover skeleton solved and certified (about 6 s, once per session: `refined`,
+tests/conftest.py), checked independently with Pinocchio and coal; the two-action skeletons
+without a handover refuted at the keyframe program; the result JSON for both robots (what
+`lgp solve --json` writes) and the CLI's exit code for a refuted skeleton."""
 
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 import pytest
-from handover_helpers import PROBLEM, REPO, SKELETON, write_skeleton
+from cli_in_process import lgp_cli
+from handover_helpers import PROBLEM, REPO, write_skeleton
 
 import lgp
 from lgp.geometry.distance import signed_distance
@@ -22,9 +22,9 @@ from lgp.verify.motion import Poser
 
 
 @pytest.fixture(scope="module")
-def solved(handover):  # type: ignore[no-untyped-def]
-    problem, skeleton, _, _ = handover
-    return lgp.solve(problem, skeleton=skeleton)
+def solved(refined):  # type: ignore[no-untyped-def]
+    """The handover skeleton (skeletons/panda_handover.yaml) solved; read-only."""
+    return refined("panda_handover")
 
 
 def _grasp_ok(problem, robot: str, kind: str, gripper: np.ndarray, frame: np.ndarray) -> bool:  # type: ignore
@@ -39,7 +39,8 @@ def test_handover_is_solved_and_certified(solved) -> None:  # type: ignore[no-un
     assert solved.status == "solved", solved.reason
     cert = solved.best.certificate
     assert cert.ok, cert.summary()
-    assert [c.name for c in cert.checks] == ["well-formed", "fluents", "handovers", "modes", "limits", "collisions"]
+    assert [c.name for c in cert.checks] == ["well-formed", "fluents", "handovers", "modes", "limits",
+                                             "collisions"]
 
 
 def test_both_hands_grasp_at_the_handover_and_b_alone_after(handover, solved) -> None:  # type: ignore
@@ -72,7 +73,8 @@ def test_robots_keep_the_margin_at_every_path_point(handover, solved) -> None:  
             ha = poser.link("a", la[2])
             for lb in world.links("b"):
                 hb = poser.link("b", lb[2])
-                d = signed_distance(world.shapes[la], (ha[:3, :3], ha[:3, 3]), world.shapes[lb], (hb[:3, :3], hb[:3, 3]))
+                d = signed_distance(world.shapes[la], (ha[:3, :3], ha[:3, 3]),
+                                    world.shapes[lb], (hb[:3, :3], hb[:3, 3]))
                 closest = min(closest, float(d.d))
     assert margin - 1e-4 <= closest < 0.2  # the arms do come close at the handover
 
@@ -99,18 +101,17 @@ def test_one_robot_cannot_do_it_alone(handover, tmp_path: Path, robot: str) -> N
     assert "path" not in sol.stages
 
 
-def _cli(*args: str | Path) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "lgp.cli", *map(str, args)], cwd=REPO, capture_output=True,
-                          text=True, timeout=300, check=False)
+def test_result_json_of_the_handover_lists_both_robots(handover, solved, tmp_path: Path) -> None:  # type: ignore
+    """The JSON `lgp solve --skeleton skeletons/panda_handover.yaml --json` writes (the CLI's
+    `--skeleton` and `--json` are tested on the tower, tests/manipulation/test_manip_cli.py)."""
+    from lgp.io.result_json import result_dict, write_result
 
-
-def test_cli_solves_the_handover_and_lists_both_robots(tmp_path: Path) -> None:
     out = tmp_path / "h.json"
-    proc = _cli("solve", PROBLEM, "--skeleton", SKELETON, "--json", out)
-    assert proc.returncode == 0, proc.stdout + proc.stderr
+    write_result(out, result_dict(handover[0], solved, lgp.SolveOptions()))
     data = json.loads(out.read_text())
     assert data["status"] == "solved" and data["certified"]
-    assert data["skeleton"] == [["pick", "a", "b1", "table_a"], ["handover", "a", "b", "b1"], ["place", "b", "b1", "goal"]]
+    assert data["skeleton"] == [["pick", "a", "b1", "table_a"], ["handover", "a", "b", "b1"],
+                                ["place", "b", "b1", "goal"]]
     robots = data["robots"]
     assert set(robots) == {"a", "b"}
     assert robots["b"]["base"] == [0.0, 1.2, 0.0, 0.0, 0.0, 0.0, 1.0]
@@ -120,6 +121,6 @@ def test_cli_solves_the_handover_and_lists_both_robots(tmp_path: Path) -> None:
 
 def test_cli_reports_the_short_skeleton_infeasible(tmp_path: Path) -> None:
     path = write_skeleton(tmp_path / "short.yaml", "pick a b1 table_a", "place a b1 goal")
-    proc = _cli("solve", PROBLEM, "--skeleton", path)
+    proc = lgp_cli("solve", PROBLEM, "--skeleton", path, cwd=REPO)
     assert proc.returncode == 1, proc.stdout + proc.stderr
     assert "Traceback" not in proc.stderr and "keyframes infeasible" in proc.stdout

@@ -14,31 +14,32 @@ MODELS = Path(__file__).resolve().parents[2] / "models"
 
 
 @pytest.fixture(scope="module")
-def solved() -> dict[str, tuple[Any, Any, dict[str, Any]]]:
-    """name -> (problem, result, result dict with options) of the two pick-and-place problems."""
+def results(loaded, solved) -> dict[str, tuple[Any, Any, dict[str, Any]]]:  # type: ignore[no-untyped-def]
+    """name -> (problem, result, result dict with options) of the two pick-and-place problems
+    solved at seed 3 (the session's solves, tests/conftest.py: read-only)."""
     import lgp
     from lgp.io.result_json import result_dict
 
     out = {}
     for name in ("panda_pick_place", "ur5_pick_place"):
-        problem = lgp.load(MODELS / name)
+        problem = loaded(name)
         options = lgp.SolveOptions(seed=3)
-        result = lgp.solve(problem, options)
+        result = solved(name, seed=3)
         assert result.status == "solved", result.reason
         out[name] = (problem, result, result_dict(problem, result, options))
     return out
 
 
-def test_schema_and_strict_json(solved) -> None:  # type: ignore[no-untyped-def]
-    for _, _, data in solved.values():
+def test_schema_and_strict_json(results) -> None:  # type: ignore[no-untyped-def]
+    for _, _, data in results.values():
         assert data["schema"] == "lgp-result/2"
         assert json.loads(json.dumps(data, allow_nan=False)) == json.loads(json.dumps(data))
 
 
-def test_panda_robot_entry(solved) -> None:  # type: ignore[no-untyped-def]
+def test_panda_robot_entry(results) -> None:  # type: ignore[no-untyped-def]
     from lgp.geometry.robot import robots_share_dir
 
-    _, _, data = solved["panda_pick_place"]
+    _, _, data = results["panda_pick_place"]
     robot = data["robots"]["panda"]
     assert {"model", "base", "gripper", "joints"} <= set(robot)
     assert Path(robot["urdf"]).is_absolute() and Path(robot["urdf"]).is_file()
@@ -51,8 +52,8 @@ def test_panda_robot_entry(solved) -> None:  # type: ignore[no-untyped-def]
     assert robot["q_slice"] == [0, 9] == [0, len(data["joint_names"])]
 
 
-def test_ur5_tool_frame_and_suction(solved) -> None:  # type: ignore[no-untyped-def]
-    _, _, data = solved["ur5_pick_place"]
+def test_ur5_tool_frame_and_suction(results) -> None:  # type: ignore[no-untyped-def]
+    _, _, data = results["ur5_pick_place"]
     robot = data["robots"]["ur5"]
     assert robot["gripper"] == "suction"
     assert robot["tool"] == {"parent": "tool0", "pose": [0.0, 0.0, 0.05, 0.0, 0.0, 0.0, 1.0]}
@@ -64,8 +65,8 @@ def test_ur5_tool_frame_and_suction(solved) -> None:  # type: ignore[no-untyped-
 
 
 @pytest.mark.parametrize("name", ["panda_pick_place", "ur5_pick_place"])
-def test_held_from_grasp_to_release_and_rests_around(solved, name: str) -> None:  # type: ignore[no-untyped-def]
-    _, result, data = solved[name]
+def test_held_from_grasp_to_release_and_rests_around(results, name: str) -> None:  # type: ignore[no-untyped-def]
+    _, result, data = results[name]
     robot = next(iter(data["robots"]))
     kf = data["trajectory"]["keyframes"]
     last = len(data["trajectory"]["t"]) - 1
@@ -77,8 +78,8 @@ def test_held_from_grasp_to_release_and_rests_around(solved, name: str) -> None:
     assert "held" not in data["objects"]["table"] and not data["objects"]["table"]["movable"]
 
 
-def test_supports_tolerances_seed_options(solved) -> None:  # type: ignore[no-untyped-def]
-    problem, _, data = solved["panda_pick_place"]
+def test_supports_tolerances_seed_options(results) -> None:  # type: ignore[no-untyped-def]
+    problem, _, data = results["panda_pick_place"]
     assert data["supports"] == {"table": {"body": "table", "region": None, "height": 0.0},
                                 "goal": {"body": None, "region": [0.45, 0.15, 0.55, 0.25], "height": 0.0}}
     tol = data["tolerances"]
@@ -91,11 +92,11 @@ def test_supports_tolerances_seed_options(solved) -> None:  # type: ignore[no-un
     assert isinstance(opts["nlp"], dict) and "max_iter" in opts["nlp"]
 
 
-def test_options_are_optional_and_non_finite_floats_become_null(solved) -> None:  # type: ignore[no-untyped-def]
+def test_options_are_optional_and_non_finite_floats_become_null(results) -> None:  # type: ignore[no-untyped-def]
     import lgp
     from lgp.io.result_json import result_dict
 
-    problem, result, _ = solved["panda_pick_place"]
+    problem, result, _ = results["panda_pick_place"]
     plain = result_dict(problem, result)
     assert "seed" not in plain and "options" not in plain and plain["schema"] == "lgp-result/2"
     data = result_dict(problem, result, lgp.SolveOptions(budget_s=float("inf"), seed=7))

@@ -82,8 +82,8 @@ def test_blocks_grounding_drops_self_stacking(blocks: Task) -> None:
 def test_reach_static_pruning_and_constants(reach: Task) -> None:
     # drive(r,home,home) fails (not (= ?from ?to)); drive(r,kitchen,lab) the static (not (closed lab));
     # return(r,lab) the static (road lab home). home is a domain constant.
-    assert signatures(reach.actions) == ["drive(r,home,kitchen)", "drive(r,kitchen,home)", "drive(r,lab,kitchen)",
-                                         "return(r,home)", "return(r,kitchen)"]
+    assert signatures(reach.actions) == ["drive(r,home,kitchen)", "drive(r,kitchen,home)",
+                                         "drive(r,lab,kitchen)", "return(r,home)", "return(r,kitchen)"]
     assert reach.object_types["home"] == "location"
 
 
@@ -94,7 +94,8 @@ def test_pruning_changes_neither_the_state_graph_nor_the_skeletons(model: str, m
     if model == "reach":
         assert signatures(everything.actions) == [
             "drive(r,home,kitchen)", "drive(r,home,lab)", "drive(r,kitchen,home)", "drive(r,kitchen,lab)",
-            "drive(r,lab,home)", "drive(r,lab,kitchen)", "return(r,home)", "return(r,kitchen)", "return(r,lab)"]
+            "drive(r,lab,home)", "drive(r,lab,kitchen)", "return(r,home)", "return(r,kitchen)",
+            "return(r,lab)"]
     assert set(task.actions) <= set(everything.actions)
     assert set(StateGraph.build(everything).states) == set(StateGraph.build(task).states)
     assert [str(s) for s in skeletons(everything)] == [str(s) for s in skeletons(task)]

@@ -65,8 +65,10 @@ BROKEN = [
     (None, "undefined_object_problem.pddl", 10, "undefined object shelf2 in the goal"),
     (None, "unknown_predicate_problem.pddl", 9,
      "unknown predicate onn in the initial state (declared: handempty, holding, on)"),
-    ("unsupported_requirement_domain.pddl", None, 3, f"requirement :conditional-effects is not supported {SUPPORTED}"),
-    (None, "wrong_domain_problem.pddl", 3, "problem is for domain kitchen, but the domain file defines domain lab"),
+    ("unsupported_requirement_domain.pddl", None, 3,
+     f"requirement :conditional-effects is not supported {SUPPORTED}"),
+    (None, "wrong_domain_problem.pddl", 3,
+     "problem is for domain kitchen, but the domain file defines domain lab"),
 ]
 
 
@@ -84,7 +86,8 @@ def test_broken_files(domain, problem, line, message, data_dir: Path, model_path
 
 # (file to edit, text to replace, replacement, expected line, expected message start)
 MUTATIONS = [
-    ("domain", "(:action place", "(:action", 16, "syntax error: unexpected ':parameters', expected an action name"),
+    ("domain", "(:action place", "(:action", 16,
+     "syntax error: unexpected ':parameters', expected an action name"),
     ("domain", ":precondition (holding ?r ?o)", ":precondition (holding ?r ?o", 18,
      "syntax error: unexpected ':effect', expected a name, ')', '-' or '?'"),
     ("domain", ":strips :typing", ":strips :typing :foo", 3, "unknown requirement :foo"),
@@ -96,17 +99,21 @@ MUTATIONS = [
      "predicate holding takes 2 arguments (robot, movable), got 1 in action place: (holding ?r)"),
     ("domain", ":precondition (holding ?r ?o)", ":precondition (grasping ?r ?o)", 17,
      "unknown predicate grasping in action place"),
-    ("domain", "(handempty ?r) (not (holding ?r ?o))", "(not (holding ?r ?o)) (forall (?x - robot) (handempty ?x))",
-     18, "'(forall ...)' in the effect of action place is not supported (needs :conditional-effects"),
+    ("domain", "(handempty ?r) (not (holding ?r ?o))",
+     "(not (holding ?r ?o)) (forall (?x - robot) (handempty ?x))", 18,
+     "'(forall ...)' in the effect of action place is not supported (needs :conditional-effects"),
     ("domain", ":precondition (holding ?r ?o)", ":precondition (and (holding ?r ?o) (not (on ?o ?s)))", 17,
      "negative precondition in action place needs requirement :negative-preconditions"),
     ("domain", ":precondition (holding ?r ?o)\n", "", 15, "action place has no :precondition"),
     ("problem", "(on box shelf)", "(on box)", 11, "predicate on takes 2 arguments (movable, surface), got 1"),
-    ("problem", "(on box shelf)", "(on r shelf)", 11, "object r has type robot, but argument 1 of on must be movable"),
-    ("problem", "(on box table))", "(on box table) (not (on box shelf)))", 10, "negative literal in the initial state"),
+    ("problem", "(on box shelf)", "(on r shelf)", 11,
+     "object r has type robot, but argument 1 of on must be movable"),
+    ("problem", "(on box table))", "(on box table) (not (on box shelf)))", 10,
+     "negative literal in the initial state"),
     ("problem", "table shelf - surface)", "table shelf - surface box - surface)", 7,
      "invalid PDDL: duplicate name 'box'"),
-    ("problem", "table shelf - surface)", "table shelf - place)", 7, "object shelf has undeclared type place"),
+    ("problem", "table shelf - surface)", "table shelf - place)", 7,
+     "object shelf has undeclared type place"),
 ]
 
 
@@ -138,7 +145,8 @@ def test_missing_and_unreadable_files(tmp_path: Path, model_paths) -> None:
         load_task(binary, problem)
     empty = tmp_path / "empty.pddl"
     empty.write_text("")
-    with pytest.raises(InputError, match=r"empty\.pddl:1: syntax error: unexpected end of file, expected '\('"):
+    with pytest.raises(InputError,
+                       match=r"empty\.pddl:1: syntax error: unexpected end of file, expected '\('"):
         load_task(empty, problem)
 
 

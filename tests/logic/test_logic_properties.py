@@ -12,7 +12,8 @@ from lgp.logic.strips import Action, Atom, Goal, State, Task, successor, validat
 
 ATOMS = [Atom("p", (str(i),)) for i in range(4)] + [Atom("q", ())]
 atom_sets = st.frozensets(st.sampled_from(ATOMS), max_size=3)
-SETTINGS = settings(max_examples=60, deadline=None, database=None, suppress_health_check=[HealthCheck.too_slow])
+SETTINGS = settings(max_examples=60, deadline=None, database=None,
+                    suppress_health_check=[HealthCheck.too_slow])
 
 
 @st.composite
@@ -71,7 +72,8 @@ def test_successor_deletes_then_adds(pre, pre_neg, add, delete, s) -> None:
 @SETTINGS
 @given(tasks(), st.frozensets(st.sampled_from(ATOMS)))
 def test_applicable_actions_are_exactly_the_applicable_ones_in_signature_order(task, s) -> None:
-    expected = sorted((a for a in task.actions if a.pre <= s and not a.pre_neg & s), key=lambda a: a.signature)
+    expected = sorted((a for a in task.actions if a.pre <= s and not a.pre_neg & s),
+                      key=lambda a: a.signature)
     assert list(task.applicable_actions(s)) == expected
 
 
@@ -120,7 +122,9 @@ def test_goal_distances_are_exact(task) -> None:
         d = graph.goal_distance(s)
         assert d == shortest_plan_length_from(task, s)
         if d:
-            assert min(graph.distances[j] if graph.distances[j] is not None else 99 for _, j in graph.edges[i]) == d - 1
+            nearest = min(graph.distances[j] if graph.distances[j] is not None else 99
+                          for _, j in graph.edges[i])
+            assert nearest == d - 1
 
 
 def shortest_plan_length_from(task: Task, s: State) -> int | None:

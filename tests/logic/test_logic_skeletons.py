@@ -53,10 +53,12 @@ def test_sussman_with_a_spare_block(blocks4: Task) -> None:
     assert texts(found[:5]) == [
         SUSSMAN,
         "unstack(c,a) ; stack(c,d) ; pickup(b) ; stack(b,c) ; pickup(a) ; stack(a,b)",
-        "pickup(b) ; stack(b,d) ; unstack(c,a) ; putdown(c) ; unstack(b,d) ; stack(b,c) ; pickup(a) ; stack(a,b)",
-        "unstack(c,a) ; putdown(c) ; pickup(a) ; stack(a,d) ; pickup(b) ; stack(b,c) ; unstack(a,d) ; stack(a,b)",
-        ("pickup(d) ; stack(d,b) ; unstack(c,a) ; putdown(c) ; unstack(d,b) ; putdown(d) ; pickup(b) ; stack(b,c) ; "
+        ("pickup(b) ; stack(b,d) ; unstack(c,a) ; putdown(c) ; unstack(b,d) ; stack(b,c) ; "
          "pickup(a) ; stack(a,b)"),
+        ("unstack(c,a) ; putdown(c) ; pickup(a) ; stack(a,d) ; pickup(b) ; stack(b,c) ; "
+         "unstack(a,d) ; stack(a,b)"),
+        ("pickup(d) ; stack(d,b) ; unstack(c,a) ; putdown(c) ; unstack(d,b) ; putdown(d) ; "
+         "pickup(b) ; stack(b,c) ; pickup(a) ; stack(a,b)"),
     ]
     assert all(validate_plan(blocks4, s.actions).valid for s in found)
 
@@ -97,7 +99,8 @@ def test_goal_already_true_gives_the_empty_skeleton(lab: Task) -> None:
 
 
 def test_unreachable_goal(lab: Task) -> None:
-    impossible = replace(lab, goal=Goal(frozenset({Atom("holding", ("r", "box")), Atom("handempty", ("r",))})))
+    contradiction = frozenset({Atom("holding", ("r", "box")), Atom("handempty", ("r",))})
+    impossible = replace(lab, goal=Goal(contradiction))
     assert not goal_reachable(impossible)
     assert shortest_plan_length(impossible) is None
     assert list(skeletons(impossible)) == []

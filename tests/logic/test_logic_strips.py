@@ -60,7 +60,8 @@ def test_successor_rejects_inapplicable_action() -> None:
 
 
 def test_negative_preconditions() -> None:
-    grab = Action("grab", ("a",), pre=atoms("clear(a)"), pre_neg=atoms("hand-full()"), add=atoms("hand-full()"))
+    grab = Action("grab", ("a",), pre=atoms("clear(a)"), pre_neg=atoms("hand-full()"),
+                  add=atoms("hand-full()"))
     assert grab.applicable(atoms("clear(a)"))
     assert not grab.applicable(atoms("clear(a)", "hand-full()"))
     assert not grab.applicable(atoms())
@@ -69,7 +70,8 @@ def test_negative_preconditions() -> None:
 
 def test_states_along() -> None:
     states = states_along(S0, [PICK, PLACE])
-    assert states == (S0, atoms("holding(r,box)", "light(on)"), atoms("on(box,shelf)", "handempty(r)", "light(on)"))
+    assert states == (S0, atoms("holding(r,box)", "light(on)"),
+                      atoms("on(box,shelf)", "handempty(r)", "light(on)"))
     assert states_along(S0, []) == (S0,)
     with pytest.raises(ValueError):
         states_along(S0, [PLACE])
@@ -84,7 +86,8 @@ def test_goal_with_negative_literals() -> None:
 
 
 def _task() -> Task:
-    return Task("t", "lab", (("box", "movable"), ("r", "robot")), (PLACE, PICK), S0, Goal(atoms("on(box,shelf)")))
+    return Task("t", "lab", (("box", "movable"), ("r", "robot")), (PLACE, PICK), S0,
+                Goal(atoms("on(box,shelf)")))
 
 
 def test_task_lookup_and_applicable_actions() -> None:
@@ -94,7 +97,8 @@ def test_task_lookup_and_applicable_actions() -> None:
     assert task.applicable_actions(S0) == (PICK,)
     assert task.applicable_actions(atoms("holding(r,box)", "handempty(r)", "on(box,table)")) == (PICK, PLACE)
     assert task.object_types["box"] == "movable"
-    with pytest.raises(KeyError, match=r"no action pick\(r,box,shelf\).*close matches: .*pick\(r,box,table\)"):
+    with pytest.raises(KeyError,
+                       match=r"no action pick\(r,box,shelf\).*close matches: .*pick\(r,box,table\)"):
         task.action(("pick", "r", "box", "shelf"))
 
 

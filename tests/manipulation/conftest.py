@@ -1,7 +1,8 @@
 """Fixtures of the manipulation tests: the Panda and UR5 problems, each solved once per session.
 
-`solved(name)` solves `models/<name>` with the default options the first time it is asked for
-and returns the same `(problem, result)` afterwards, so the solution tests share one solve.
+`solved(name)` is `(problem, result)` of `models/<name>` solved with the default options: the
+session's load and solve (tests/conftest.py), shared with the outside re-check and the verify
+tests. Read-only: copy before editing.
 `copy_problem(name)` copies a problem folder into tmp_path with `models/domains` beside it
 (the scenes name their domain as `../domains/blocks`); edit the copy, never the original.
 """
@@ -30,21 +31,8 @@ def copy_problem(tmp_path: Path) -> Callable[[str], Path]:
     return make
 
 
-class _Solved:
-    """Lazy per-session cache of `(problem, lgp.solve(problem))` by problem name."""
-
-    def __init__(self) -> None:
-        self._cache: dict[str, tuple[Any, Any]] = {}
-
-    def __call__(self, name: str) -> tuple[Any, Any]:
-        if name not in self._cache:
-            import lgp
-
-            problem = lgp.load(MODELS / name)
-            self._cache[name] = (problem, lgp.solve(problem))
-        return self._cache[name]
-
-
 @pytest.fixture(scope="session")
-def solved() -> _Solved:
-    return _Solved()
+def solved(loaded, solved) -> Callable[[str], tuple[Any, Any]]:  # type: ignore[no-untyped-def]
+    """`solved(name)` -> `(problem, result)`; overrides the session's `solved` (the result
+    alone), which it asks for under the same name, as pytest allows."""
+    return lambda name: (loaded(name), solved(name))

@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 import subprocess
-import sys
 from pathlib import Path
 from typing import Any
 
+import cli_in_process
 import numpy as np
 
 REPO = Path(__file__).resolve().parents[2]
@@ -14,10 +14,9 @@ MODELS = REPO / "models"
 PROBLEMS = ("panda_pick_place", "panda_tower3", "panda_wall", "ur5_pick_place")
 
 
-def lgp_cli(*args: str | Path, cwd: Path, timeout: float = 120) -> subprocess.CompletedProcess[str]:
-    """`lgp ARGS...` as a subprocess (the module, so the venv's interpreter is used)."""
-    cmd = [sys.executable, "-m", "lgp.cli", *map(str, args)]
-    return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout, check=False)
+def lgp_cli(*args: str | Path, cwd: Path) -> subprocess.CompletedProcess[str]:
+    """`lgp ARGS...` in this process, in the folder `cwd` (tests/cli_in_process.py)."""
+    return cli_in_process.lgp_cli(*args, cwd=cwd)
 
 
 def replace_once(path: Path, old: str, new: str) -> None:

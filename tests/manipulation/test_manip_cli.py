@@ -1,5 +1,6 @@
-"""`lgp solve` on the manipulation problems as a user runs it (a subprocess): skeleton files,
-one-line input errors (exit 2, `lgp: error: FILE[:LINE]: what`, no traceback), HTML export.
+"""`lgp solve` on the manipulation problems as a user runs it (by `lgp.cli.main` in this
+process, tests/cli_in_process.py): skeleton files, one-line input errors (exit 2,
+`lgp: error: FILE[:LINE]: what`, no traceback), HTML export.
 
 Variants of the problems are copies in tmp_path with `models/domains` beside them.
 """
@@ -131,7 +132,8 @@ _bad_start = _edited("ur5_pick_place", "start: [0.0, -1.5708, 1.5708, -1.5708, -
 
 
 def test_unknown_gripper_frame_lists_the_frames(copy_problem: Callable[..., Path], tmp_path: Path) -> None:
-    err = assert_input_error(solve(_bad_gripper(copy_problem), cwd=tmp_path), "'panda_hand_tcpp'", "gripper frame")
+    err = assert_input_error(solve(_bad_gripper(copy_problem), cwd=tmp_path), "'panda_hand_tcpp'",
+                             "gripper frame")
     frames = err.split("frames: ", 1)[1].split(", ")
     assert {"panda_hand_tcp", "panda_hand", "panda_link8"} <= set(frames)
 
@@ -150,7 +152,8 @@ def test_robot_errors_name_the_scene_file(copy_problem: Callable[..., Path], tmp
     assert_input_error(solve(folder, cwd=tmp_path), str(folder / "scene.yaml"))
 
 
-def test_box_sunk_into_the_table_is_refused_at_the_start(copy_problem: Callable[..., Path], tmp_path: Path) -> None:
+def test_box_sunk_into_the_table_is_refused_at_the_start(copy_problem: Callable[..., Path],
+                                                         tmp_path: Path) -> None:
     """b1 at z = 0 (its centre on the table's top face): s_0 says on(b1, table), geometry says no."""
     folder = copy_problem("panda_pick_place")
     scene = folder / "scene.yaml"
@@ -163,6 +166,8 @@ def test_box_sunk_into_the_table_is_refused_at_the_start(copy_problem: Callable[
 
 def test_skeleton_naming_an_object_the_problem_lacks(tmp_path: Path) -> None:
     sk = tmp_path / "sk.yaml"
-    sk.write_text("problem: panda_pick_place\nskeleton:\n  - [pick, panda, b1, table]\n  - [place, panda, b9, goal]\n")
-    err = assert_input_error(solve(PICK_PLACE, "--skeleton", sk, cwd=tmp_path), f"{sk}:4:", "skeleton.1", "'b9'")
+    sk.write_text("problem: panda_pick_place\nskeleton:\n  - [pick, panda, b1, table]\n"
+                  "  - [place, panda, b9, goal]\n")
+    err = assert_input_error(solve(PICK_PLACE, "--skeleton", sk, cwd=tmp_path), f"{sk}:4:", "skeleton.1",
+                             "'b9'")
     assert "objects: b1, goal, panda, table" in err

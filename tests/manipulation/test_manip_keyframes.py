@@ -87,7 +87,8 @@ def test_top_grasp_fails_pointing_up_or_tilted() -> None:
     assert violated(grasp_residuals("top", np.eye(3), np.zeros(3), BOX, PANDA)) == ["grasp_down"]
     assert violated(grasp_residuals("top", rz(np.pi / 2), np.zeros(3), BOX, PANDA)) == ["grasp_down"]
     # pointing down but tilted by 5°: the approach axis leaves the vertical
-    assert "grasp_down" in violated(grasp_residuals("top", rx(np.deg2rad(5)) @ down(), np.zeros(3), BOX, PANDA))
+    tilted = rx(np.deg2rad(5)) @ down()
+    assert "grasp_down" in violated(grasp_residuals("top", tilted, np.zeros(3), BOX, PANDA))
 
 
 @pytest.mark.parametrize("offset", [[0.01, 0, 0], [0, 0.01, 0], [0, 0, 0.01], [0, 0, -0.01]])
@@ -116,8 +117,8 @@ def test_top_grasp_of_a_long_box_closes_across_its_narrow_side() -> None:
 
 def test_point_grasp_is_on_the_vertical_axis_inside_the_box() -> None:
     assert violated(grasp_residuals("point", np.eye(3), np.array([0, 0, 0.02]), BOX, Hand())) == []
-    assert violated(grasp_residuals("point", np.eye(3), np.array([0, 0, 0.03]), BOX, Hand())) == ["grasp_point"]
-    assert violated(grasp_residuals("point", np.eye(3), np.array([0.001, 0, 0]), BOX, Hand())) == ["grasp_point"]
+    for offset in ([0, 0, 0.03], [0.001, 0, 0]):
+        assert violated(grasp_residuals("point", np.eye(3), np.array(offset), BOX, Hand())) == ["grasp_point"]
 
 
 # --- side grasp --------------------------------------------------------------------------------
@@ -141,8 +142,10 @@ def test_side_grasp_holds_along_a_face_normal_at_centre_height(approach: list[in
 
 def test_side_grasp_fails_tilted_rolled_or_off_the_face_normal() -> None:
     r = side(np.array([1.0, 0, 0]))
-    assert violated(grasp_residuals("side", r @ ry(np.deg2rad(10)), np.zeros(3), BOX, PANDA)) == ["grasp_level"]
-    assert violated(grasp_residuals("side", r @ rz(np.pi / 2), np.zeros(3), BOX, PANDA)) == ["grasp_level"]  # x_g level
+    pitched = r @ ry(np.deg2rad(10))
+    assert violated(grasp_residuals("side", pitched, np.zeros(3), BOX, PANDA)) == ["grasp_level"]
+    yawed = r @ rz(np.pi / 2)  # x_g level
+    assert violated(grasp_residuals("side", yawed, np.zeros(3), BOX, PANDA)) == ["grasp_level"]
     assert violated(grasp_residuals("side", rz(np.pi / 4) @ r, np.zeros(3), BOX, PANDA)) == ["grasp_face"]
     assert violated(grasp_residuals("side", r, np.array([0, 0, 0.01]), BOX, PANDA)) == ["grasp_at"]
 
@@ -165,15 +168,18 @@ def test_box_wider_than_max_open_fails_on_a_row_nothing_can_change(kind: str, r:
     fit = next(row for row in rows if row[0].startswith("fingers_fit"))
     assert fit[0] == "fingers_fit (the object is 100 mm wide, the gripper opens 80 mm)"  # both widths named
     assert violated(rows) == [fit[0]]  # the pose itself is a fine grasp
-    assert float(np.array(fit[1]).ravel()[0]) == pytest.approx(0.1) and float(fit[3][-1]) == pytest.approx(0.08)
+    assert float(np.array(fit[1]).ravel()[0]) == pytest.approx(0.1)
+    assert float(fit[3][-1]) == pytest.approx(0.08)
     # symbolically: the row depends on no entry of the gripper pose
     rs, ps = ca.SX.sym("r", 3, 3), ca.SX.sym("p", 3)
     sym = next(row for row in grasp_residuals(kind, rs, ps, WIDE, PANDA) if row[0].startswith("fingers_fit"))
     assert ca.jacobian(sym[1], ca.vertcat(ca.vec(rs), ps)).nnz() == 0
     # boxes the hand can close on have no such row
     for body in (BOX, LONG, Body("flat", "box", (0.06, 0.12, 0.05), np.eye(4))):
-        assert not any(n.startswith("fingers_fit") for n in names(grasp_residuals(kind, r, np.zeros(3), body, PANDA)))
-    assert not any(n.startswith("fingers_fit") for n in names(grasp_residuals(kind, r, np.zeros(3), WIDE, Hand())))
+        row_names = names(grasp_residuals(kind, r, np.zeros(3), body, PANDA))
+        assert not any(n.startswith("fingers_fit") for n in row_names)
+    row_names = names(grasp_residuals(kind, r, np.zeros(3), WIDE, Hand()))
+    assert not any(n.startswith("fingers_fit") for n in row_names)
 
 
 # --- placement -----------------------------------------------------------------------------------
@@ -191,7 +197,8 @@ def place(surf: Surface, r: np.ndarray, p: list[float], kind: str = "region", bo
 def test_placement_rows_are_named_per_keyframe() -> None:
     rows = placement_rows("k2.place(panda,b1,goal)", "region", BOX, (np.eye(3), np.array([0.5, 0.2, 0.025])),
                           WORLD, GOAL)
-    assert [r[0] for r in rows] == [f"k2.place(panda,b1,goal).{n}" for n in ("on_surface", "upright", "inside")]
+    assert [r[0] for r in rows] == [f"k2.place(panda,b1,goal).{n}"
+                                    for n in ("on_surface", "upright", "inside")]
     rows = placement_rows("k4.stack", "stack", BOX, WORLD, WORLD, GOAL)
     assert names(rows) == ["on_surface", "upright", "centred"]
 
@@ -240,7 +247,9 @@ def test_placement_on_the_table_uses_the_table_frame(scenes) -> None:  # type: i
     assert place(surf, np.eye(3), [0.84, -0.2, 0.025], frame=frame) == ["inside"]  # over the far edge (0.85)
 
 
-def _on(lower: Body, r_low: np.ndarray, p_low: np.ndarray, local: list[float]) -> tuple[np.ndarray, np.ndarray]:
+def _on(
+    lower: Body, r_low: np.ndarray, p_low: np.ndarray, local: list[float]
+) -> tuple[np.ndarray, np.ndarray]:
     """A 5 cm box on top of `lower`, at `local` (x, y) in the lower body's frame, same yaw."""
     h = lower.half_height() + 0.025
     return r_low, r_low @ np.array([local[0], local[1], h]) + p_low
@@ -252,7 +261,8 @@ R_LOW, P_LOW = rz(0.3), np.array([0.5, 0.1, 0.025])
 def stack(lower: Body, local: list[float]) -> list[str]:
     scene = Scene("s", (), (), (lower, BOX), ())
     surf = surface(scene, lower.name)
-    return violated(placement_rows("k4.stack", "stack", BOX, _on(lower, R_LOW, P_LOW, local), (R_LOW, P_LOW), surf))
+    on_top = _on(lower, R_LOW, P_LOW, local)
+    return violated(placement_rows("k4.stack", "stack", BOX, on_top, (R_LOW, P_LOW), surf))
 
 
 LOWER = Body("b0", "box", (0.05, 0.05, 0.05), np.eye(4))  # the tower's boxes: equal sizes

@@ -52,7 +52,8 @@ def programs(problems):  # type: ignore[no-untyped-def]
     for name, (p, sk, switches, modes) in problems.items():
         for kind, (steps, substeps) in LAYOUTS.items():
             prog = build_program(p.world, Layout(len(sk), steps, substeps), modes, switches)
-            jac = ca.Function("derivatives", [prog.x], [ca.jacobian(prog.g, prog.x), ca.gradient(prog.f, prog.x)])
+            jac = ca.Function("derivatives", [prog.x],
+                              [ca.jacobian(prog.g, prog.x), ca.gradient(prog.f, prog.x)])
             val = ca.Function("values", [prog.x], [prog.g, prog.f])
             out[(name, kind)] = (prog, jac, val)
     return out
@@ -92,7 +93,8 @@ def test_fingers_are_fixed_per_mode_in_the_bounds(programs) -> None:  # type: ig
     lo, hi = prog.lbx.reshape(-1, 9), prog.ubx.reshape(-1, 9)
     assert np.array_equal(lo[:, 7:], hi[:, 7:])
     fingers = lo[1:, 7]
-    held = np.array([(i // 3) % 2 == 1 or (i > 0 and i % 6 == 0) for i in range(1, prog.layout.points)])  # 3..6, 9..12, 15..18
+    # 3..6, 9..12, 15..18
+    held = np.array([(i // 3) % 2 == 1 or (i > 0 and i % 6 == 0) for i in range(1, prog.layout.points)])
     assert np.allclose(fingers[held], 0.025) and np.allclose(fingers[~held], 0.04)
     assert np.allclose(lo[1:, 8], lo[1:, 7])
 
@@ -121,8 +123,8 @@ def central_differences(val: ca.Function, x: np.ndarray, h: float = 1e-6) -> tup
     return jg, jf
 
 
-KEYFRAME_BLOCK = re.compile(r"^k\d+\.(pick|place|stack)\(.*\)\.(grasp_down|grasp_at|grasp_faces|on_surface|upright|"
-                            r"centred|inside)$")
+KEYFRAME_BLOCK = re.compile(r"^k\d+\.(pick|place|stack)\(.*\)\."
+                            r"(grasp_down|grasp_at|grasp_faces|on_surface|upright|centred|inside)$")
 
 
 @pytest.mark.parametrize("sampling", ["uniform", "near-start"])

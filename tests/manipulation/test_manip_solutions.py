@@ -41,7 +41,8 @@ def test_solved_and_certified(solved, name: str) -> None:  # type: ignore[no-unt
     assert result.status == "solved", result.reason
     best = result.best
     assert best is not None and best.status == "solved" and best.certificate.ok, best.reason
-    assert [c.name for c in best.certificate.checks] == ["well-formed", "fluents", "modes", "limits", "collisions"]
+    assert [c.name for c in best.certificate.checks] == ["well-formed", "fluents", "modes", "limits",
+                                                         "collisions"]
     traj = best.trajectory
     steps = problem.scene.options.steps
     assert traj.q.shape == (len(best.skeleton) * steps + 1, problem.world.nq)
@@ -162,8 +163,8 @@ def _wall_distances(problem, q: np.ndarray, held: np.ndarray | None) -> float:  
     if held is not None:
         h = np.array(data.oMf[robot.gripper_frame].homogeneous) @ held
         box = coal.Box(*problem.scene.body("b1").size)
-        dists.append(coal.distance(box, coal.Transform3s(h[:3, :3].copy(), h[:3, 3].copy()), wall_shape, wall_tf,
-                                   req, coal.DistanceResult()))
+        box_tf = coal.Transform3s(h[:3, :3].copy(), h[:3, 3].copy())
+        dists.append(coal.distance(box, box_tf, wall_shape, wall_tf, req, coal.DistanceResult()))
     return min(dists)
 
 

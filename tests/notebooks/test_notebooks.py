@@ -19,7 +19,8 @@ EXPECTED = {
         "not certified: fluents: keyframe 2",  # Problem 2 (a): the box let go short of the shelf
         "not certified: collisions",  # Problem 2 (b): a path point inside the disc
     ],
-    "panda_tower.ipynb": ["panda_pick_place: solved", "panda_tower3: solved", "certificate holds", "<iframe srcdoc="],
+    "panda_tower.ipynb": ["panda_pick_place: solved", "panda_tower3: solved", "certificate holds",
+                          "<iframe srcdoc="],
     "search_tree.ipynb": ["INFEASIBLE", "blames action", "solved "],
     "benchmark.ipynb": ["exit code 0", "certified=True"],
 }

@@ -29,8 +29,9 @@ PROBLEMS = [
 
 
 @pytest.fixture(scope="module")
-def solved() -> Callable[[str], dict[str, Any]]:
-    """`solved(name)`: the result dict of models/<name> solved by the search, once per module."""
+def result_json(loaded, solved) -> Callable[[str], dict[str, Any]]:  # type: ignore[no-untyped-def]
+    """`result_json(name)`: the result dict of models/<name> solved by the search with the
+    default options (the session's solve, tests/conftest.py), once per module. Copy to edit."""
     import lgp
     from lgp.io.result_json import result_dict
 
@@ -38,9 +39,7 @@ def solved() -> Callable[[str], dict[str, Any]]:
 
     def get(name: str) -> dict[str, Any]:
         if name not in cache:
-            problem = lgp.load(MODELS / name)
-            options = lgp.SolveOptions()
-            cache[name] = result_dict(problem, lgp.solve(problem, options), options)
+            cache[name] = result_dict(loaded(name), solved(name), lgp.SolveOptions())
         return cache[name]
 
     return get
@@ -64,8 +63,8 @@ def test_the_recheck_imports_nothing_from_lgp() -> None:
 
 
 @pytest.mark.parametrize("name", PROBLEMS)
-def test_bundled_problem_passes_the_outside_recheck(solved, name: str) -> None:  # type: ignore[no-untyped-def]
-    data = solved(name)
+def test_bundled_problem_passes_the_outside_recheck(result_json, name: str) -> None:  # type: ignore[no-untyped-def]
+    data = result_json(name)
     assert data["status"] == "solved", data.get("reason")
     problems = recheck(data)
     assert problems == [], explain(problems)
@@ -75,9 +74,9 @@ def test_bundled_problem_passes_the_outside_recheck(solved, name: str) -> None: 
 
 
 @pytest.fixture
-def pick_place(solved) -> dict[str, Any]:  # type: ignore[no-untyped-def]
+def pick_place(result_json) -> dict[str, Any]:  # type: ignore[no-untyped-def]
     """A copy of the solved panda_pick_place result, free to edit (keyframes [0, g, r])."""
-    data = copy.deepcopy(solved("panda_pick_place"))
+    data = copy.deepcopy(result_json("panda_pick_place"))
     assert data["status"] == "solved"
     return data
 
@@ -137,8 +136,8 @@ def test_the_arm_driven_through_the_table_is_found(pick_place) -> None:  # type:
     assert hits and all(" mm deep" in x for x in hits), explain(found)
 
 
-def test_a_suction_tool_off_the_box_is_found(solved) -> None:  # type: ignore[no-untyped-def]
-    data = solved("ur5_pick_place")
+def test_a_suction_tool_off_the_box_is_found(result_json) -> None:  # type: ignore[no-untyped-def]
+    data = result_json("ur5_pick_place")
     (hold,) = data["objects"]["b1"]["held"]
     edited = copy.deepcopy(data)
     for p in range(hold["from"], hold["to"] + 1):  # the whole held box 5 mm lower: rigid, but off the tool
@@ -152,9 +151,9 @@ def test_a_suction_tool_off_the_box_is_found(solved) -> None:  # type: ignore[no
 
 
 @pytest.fixture
-def seed_lab(solved) -> dict[str, Any]:  # type: ignore[no-untyped-def]
+def seed_lab(result_json) -> dict[str, Any]:  # type: ignore[no-untyped-def]
     """A copy of the solved seed lab result: a `point` grasp, the gripper sphere inside the box."""
-    data = copy.deepcopy(solved("seed_lab"))
+    data = copy.deepcopy(result_json("seed_lab"))
     assert data["status"] == "solved"
     (hold,) = data["objects"]["box"]["held"]
     assert hold["grasp"] == "point"
@@ -168,8 +167,8 @@ def test_a_box_held_off_the_gripper_point_is_found(seed_lab) -> None:  # type: i
     for p in range(hold["from"], hold["to"] + 1):
         edited["objects"]["box"]["frames"][p][0] += 0.03
     found = new_problems(seed_lab, edited)
-    assert any(x.startswith(f"box not gripped by r at point {hold['from']}: the gripper point is 10.0 mm outside it")
-               for x in found), explain(found)
+    message = f"box not gripped by r at point {hold['from']}: the gripper point is 10.0 mm outside it"
+    assert any(x.startswith(message) for x in found), explain(found)
 
 
 def extended(data: dict[str, Any], offsets: list[float], keyframe: int | None) -> dict[str, Any]:

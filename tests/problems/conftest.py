@@ -10,18 +10,14 @@ REPO = Path(__file__).resolve().parents[2]
 
 
 @pytest.fixture(scope="session")
-def solved_file():  # type: ignore[no-untyped-def]
-    """`solved_file(problem, skeleton_file)` -> (problem, skeleton, result), cached per session."""
+def solved_file(loaded, refined):  # type: ignore[no-untyped-def]
+    """`solved_file(problem, skeleton_file)` -> (problem, skeleton, result): the session's load and
+    skeleton solve (tests/conftest.py), shared with the other tests that solve that file. Read-only."""
     import lgp
 
-    cache: dict[tuple[str, str], tuple] = {}
-
     def get(name: str, skeleton_file: str):  # type: ignore[no-untyped-def]
-        key = (name, skeleton_file)
-        if key not in cache:
-            problem = lgp.load(REPO / "models" / name)
-            skeleton = lgp.read_skeleton(REPO / "skeletons" / f"{skeleton_file}.yaml", problem)
-            cache[key] = (problem, skeleton, lgp.solve(problem, skeleton=skeleton))
-        return cache[key]
+        problem = loaded(name)
+        skeleton = lgp.read_skeleton(REPO / "skeletons" / f"{skeleton_file}.yaml", problem)
+        return problem, skeleton, refined(name, skeleton_file)
 
     return get

@@ -31,18 +31,17 @@ SKELETON_SOLVES = ["panda_tower4_blocked"]
 
 
 @pytest.mark.parametrize("name", PROBLEMS)
-def test_start_is_accepted(name: str) -> None:
-    import lgp
+def test_start_is_accepted(loaded, name: str) -> None:  # type: ignore[no-untyped-def]
     import lgp.solver
 
-    lgp.solver.check_start(lgp.load(REPO / "models" / name))
+    lgp.solver.check_start(loaded(name))
 
 
 @pytest.mark.parametrize("name", PROBLEMS)
-def test_skeleton_file_reads(name: str) -> None:
+def test_skeleton_file_reads(loaded, name: str) -> None:  # type: ignore[no-untyped-def]
     import lgp
 
-    problem = lgp.load(REPO / "models" / name)
+    problem = loaded(name)
     skeleton = lgp.read_skeleton(REPO / "skeletons" / f"{name}.yaml", problem)
     assert len(skeleton) > 0
     assert problem.task.goal.satisfied(skeleton.states[-1])
@@ -50,20 +49,20 @@ def test_skeleton_file_reads(name: str) -> None:
 
 @pytest.mark.slow
 @pytest.mark.parametrize("name", SEARCH_SOLVES)
-def test_search_solves_at_seed_0(name: str) -> None:
+def test_search_solves_at_seed_0(loaded, name: str) -> None:  # type: ignore[no-untyped-def]
     import lgp
 
-    result = lgp.solve(lgp.load(REPO / "models" / name), lgp.SolveOptions(seed=0, budget_s=120.0))
+    result = lgp.solve(loaded(name), lgp.SolveOptions(seed=0, budget_s=120.0))
     assert result.status == "solved", result.reason
     assert result.best is not None and result.best.certificate.ok, result.reason
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("name", SKELETON_SOLVES)
-def test_skeleton_solves_at_seed_0(name: str) -> None:
+def test_skeleton_solves_at_seed_0(loaded, name: str) -> None:  # type: ignore[no-untyped-def]
     import lgp
 
-    problem = lgp.load(REPO / "models" / name)
+    problem = loaded(name)
     skeleton = lgp.read_skeleton(REPO / "skeletons" / f"{name}.yaml", problem)
     result = lgp.solve(problem, lgp.SolveOptions(seed=0, budget_s=120.0), skeleton=skeleton)
     assert result.status == "solved", result.reason

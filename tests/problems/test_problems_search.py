@@ -53,12 +53,12 @@ def test_short_skeleton_is_refuted_at_the_keyframes(solved_file, name: str) -> N
 
 
 @pytest.mark.parametrize("name", REFUTED)
-def test_short_skeleton_is_the_shortest_plan(name: str) -> None:
+def test_short_skeleton_is_the_shortest_plan(loaded, name: str) -> None:  # type: ignore[no-untyped-def]
     """What a shortest-first search meets first is the infeasible plan, and the working one is longer."""
     import lgp
     from lgp.logic.skeletons import skeletons
 
-    problem = lgp.load(REPO / "models" / name)
+    problem = loaded(name)
     short = lgp.read_skeleton(REPO / "skeletons" / f"{name}_short.yaml", problem)
     working = lgp.read_skeleton(REPO / "skeletons" / f"{name}.yaml", problem)
     first = next(iter(skeletons(problem.task)))

@@ -35,7 +35,8 @@ def _program(name: str, steps: int, substeps: int):  # type: ignore[no-untyped-d
     return p.world, build_program(p.world, Layout(len(sk), steps, substeps), modes, switches)
 
 
-@pytest.fixture(scope="module", params=[("panda_pick_place", 2, 1), ("panda_tower3", 1, 1)], ids=["pick", "tower"])
+@pytest.fixture(scope="module", params=[("panda_pick_place", 2, 1), ("panda_tower3", 1, 1)],
+                ids=["pick", "tower"])
 def case(request):  # type: ignore[no-untyped-def]
     world, prog = _program(*request.param)
     rng = np.random.default_rng(3)

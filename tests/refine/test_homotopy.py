@@ -55,7 +55,8 @@ def _box_disc_distance(world, q: np.ndarray, pair: PairDistance) -> float:  # ty
 
 def _fine(path: np.ndarray, substeps: int = SUBSTEPS) -> np.ndarray:
     """Every path point and `substeps` − 1 samples inside every step."""
-    out = [path[k] + (path[k + 1] - path[k]) * (j / substeps) for k in range(len(path) - 1) for j in range(substeps)]
+    out = [path[k] + (path[k + 1] - path[k]) * (j / substeps)
+           for k in range(len(path) - 1) for j in range(substeps)]
     return np.array(out + [path[-1]])
 
 
@@ -66,9 +67,7 @@ def test_lab_straight_line_collides_with_disc(lab) -> None:  # type: ignore[no-u
 
 def test_lab_plan_keeps_box_off_disc(lab) -> None:  # type: ignore[no-untyped-def]
     world, mode, frames, margin = lab
-    t0 = time.perf_counter()
     path = plan_segment(world, mode, frames, LAB_A, LAB_B, 12, margin=margin, seed=0)
-    assert time.perf_counter() - t0 < 1.5
     assert path is not None and path.shape == (13, 2)
     np.testing.assert_array_equal(path[0], LAB_A)
     np.testing.assert_array_equal(path[-1], LAB_B)
@@ -93,9 +92,9 @@ def test_lab_same_seed_same_path(lab) -> None:  # type: ignore[no-untyped-def]
 def test_lab_goal_inside_disc_is_refused(lab, caplog) -> None:  # type: ignore[no-untyped-def]
     world, mode, frames, margin = lab
     caplog.set_level("DEBUG", logger="lgp.refinement.homotopy")
-    t0 = time.perf_counter()
-    path = plan_segment(world, mode, frames, LAB_A, np.array([0.5, 0.5]), 12, margin=margin, seed=0, time_s=0.5)
-    assert path is None and time.perf_counter() - t0 < 1.0
+    path = plan_segment(world, mode, frames, LAB_A, np.array([0.5, 0.5]), 12, margin=margin, seed=0,
+                        time_s=0.5)
+    assert path is None
     assert "q_b invalid" in caplog.text and "disc" in caplog.text
 
 
@@ -109,8 +108,8 @@ def test_lab_more_vertices_than_points_is_resampled(lab, caplog) -> None:  # typ
     assert "cut corners" in caplog.text
 
 
-def test_lab_walled_in_goal_gives_none_in_time(make_lab, caplog) -> None:  # type: ignore[no-untyped-def]
-    """Four walls around the shelf: both keyframes are valid, no path joins them."""
+def _walled_in(make_lab):  # type: ignore[no-untyped-def]
+    """The seed lab's world with four walls around the shelf, and the box held by r at LAB_A."""
     lab_dir = make_lab("walled")
     scene_file = lab_dir / "scene.yaml"
     scene = yaml.safe_load(scene_file.read_text())
@@ -119,13 +118,15 @@ def test_lab_walled_in_goal_gives_none_in_time(make_lab, caplog) -> None:  # typ
         scene["obstacles"][name] = {"shape": "box", "size": [*size, 0.1], "pose": [*xy, 0.05]}
     scene_file.write_text(yaml.safe_dump(scene))
     world = lgp.load(lab_dir).world
-    frames = {"box": _lab_gripper(world, LAB_A)}
-    mode = Mode((("box", "r"),), ())
+    return world, Mode((("box", "r"),), ()), {"box": _lab_gripper(world, LAB_A)}
+
+
+def test_lab_walled_in_goal_gives_none_in_time(make_lab, caplog) -> None:  # type: ignore[no-untyped-def]
+    """Four walls around the shelf: both keyframes are valid, no path joins them."""
+    world, mode, frames = _walled_in(make_lab)
     caplog.set_level("DEBUG", logger="lgp.refinement.homotopy")
-    t0 = time.perf_counter()
     path = plan_segment(world, mode, frames, LAB_A, LAB_B, 12, margin=0.02, seed=0, time_s=0.5)
     assert path is None
-    assert time.perf_counter() - t0 < 0.5 + 0.5
     assert "no path within 0.5 s" in caplog.text
 
 
@@ -151,9 +152,7 @@ def test_wall_straight_line_collides(wall) -> None:  # type: ignore[no-untyped-d
 
 def test_wall_plan_is_valid_everywhere(wall) -> None:  # type: ignore[no-untyped-def]
     world, mode, frames, q_a, q_b, margin = wall
-    t0 = time.perf_counter()
     path = plan_segment(world, mode, frames, q_a, q_b, 10, margin=margin, seed=0, time_s=2.0)
-    assert time.perf_counter() - t0 < 3.0
     assert path is not None and path.shape == (11, world.nq)
     np.testing.assert_array_equal(path[0], q_a)
     np.testing.assert_array_equal(path[-1], q_b)
@@ -161,7 +160,8 @@ def test_wall_plan_is_valid_everywhere(wall) -> None:  # type: ignore[no-untyped
     slack, where = path_slack(check, path, SUBSTEPS)
     assert slack >= 0.0, f"{where} short of its distance by {-slack:.4f} m"
     # the box passes over the wall: its distance from the wall stays above the margin
-    box_wall = check.pairs.index(next(p for p in check.pairs if p.a == ("object", "b1") and p.b == ("obstacle", "wall")))
+    box_wall = next(k for k, p in enumerate(check.pairs)
+                    if p.a == ("object", "b1") and p.b == ("obstacle", "wall"))
     assert not check.relaxed[box_wall]
     assert min(check.distances(q)[box_wall] for q in _fine(path)) >= margin
     # fingers (not planned) keep q_a's opening
@@ -217,3 +217,41 @@ def test_checker_between_two_robots() -> None:
         slack, _ = check.slack(q)
         if abs(slack) > 1e-6:
             assert check.valid(q) == (slack >= 0.0)
+
+
+# ---- how long planning takes: wall-clock asserts, run with `-m timing` ------------------------
+
+
+def _seconds(plan) -> float:  # type: ignore[no-untyped-def]
+    """Wall time [s] of the call `plan()`."""
+    t0 = time.perf_counter()
+    plan()
+    return time.perf_counter() - t0
+
+
+@pytest.mark.timing
+def test_lab_plan_takes_under_1_5_s(lab) -> None:  # type: ignore[no-untyped-def]
+    world, mode, frames, margin = lab
+    assert _seconds(lambda: plan_segment(world, mode, frames, LAB_A, LAB_B, 12, margin=margin, seed=0)) < 1.5
+
+
+@pytest.mark.timing
+def test_lab_goal_inside_disc_is_refused_within_1_s(lab) -> None:  # type: ignore[no-untyped-def]
+    world, mode, frames, margin = lab
+    goal = np.array([0.5, 0.5])
+    refuse = lambda: plan_segment(world, mode, frames, LAB_A, goal, 12, margin=margin, seed=0, time_s=0.5)
+    assert _seconds(refuse) < 1.0
+
+
+@pytest.mark.timing
+def test_lab_walled_in_goal_gives_up_within_its_time(make_lab) -> None:  # type: ignore[no-untyped-def]
+    world, mode, frames = _walled_in(make_lab)
+    give_up = lambda: plan_segment(world, mode, frames, LAB_A, LAB_B, 12, margin=0.02, seed=0, time_s=0.5)
+    assert _seconds(give_up) < 0.5 + 0.5
+
+
+@pytest.mark.timing
+def test_wall_plan_takes_under_3_s(wall) -> None:  # type: ignore[no-untyped-def]
+    world, mode, frames, q_a, q_b, margin = wall
+    plan = lambda: plan_segment(world, mode, frames, q_a, q_b, 10, margin=margin, seed=0, time_s=2.0)
+    assert _seconds(plan) < 3.0

@@ -96,7 +96,9 @@ def test_decision_vector_and_bounds(program, lab) -> None:  # type: ignore[no-un
 CENTRE = np.array([0.5, 0.5])
 
 
-def _arc(rng: np.random.Generator, n: int, degrees: tuple[float, float], radii: tuple[float, float]) -> np.ndarray:
+def _arc(
+    rng: np.random.Generator, n: int, degrees: tuple[float, float], radii: tuple[float, float]
+) -> np.ndarray:
     ang = np.deg2rad(np.linspace(*degrees, n) + rng.uniform(-2.0, 2.0, n))
     rad = rng.uniform(*radii, n)
     return CENTRE + np.column_stack([rad * np.cos(ang), rad * np.sin(ang)])
@@ -216,7 +218,8 @@ def test_check_point_count(actions: int, steps: int, substeps: int) -> None:
     assert lay.points == n + 1
     assert len(checks) == (n + 1) + substeps * n
     assert sum(c.is_point for c in checks) == n + 1
-    assert sorted({c.alpha for c in checks if not c.is_point}) == [s / (substeps + 1) for s in range(1, substeps + 1)]
+    alphas = sorted({c.alpha for c in checks if not c.is_point})
+    assert alphas == [s / (substeps + 1) for s in range(1, substeps + 1)]
 
 
 def test_keyframe_layout() -> None:
@@ -286,5 +289,7 @@ def test_mode_pairs_with_a_body_support(make_lab: Callable[..., Path]) -> None:
     slabs = {(LINK, TABLE): (0.02, True), (LINK, SHELF): (0.02, True)}
     assert _pairs(world, on_disc, set()) == slabs | {(LINK, DISC): (0.02, True), (LINK, BOX): (0.02, True),
                                                      (BOX, TABLE): (0.0, False), (BOX, SHELF): (0.0, False)}
-    assert _pairs(world, held, {("r", "box")}) == slabs | {(LINK, DISC): (0.02, True), (BOX, DISC): (0.0, True),
-                                                           (BOX, TABLE): (0.0, True), (BOX, SHELF): (0.0, True)}
+    assert _pairs(world, held, {("r", "box")}) == slabs | {(LINK, DISC): (0.02, True),
+                                                           (BOX, DISC): (0.0, True),
+                                                           (BOX, TABLE): (0.0, True),
+                                                           (BOX, SHELF): (0.0, True)}

@@ -8,14 +8,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-import lgp
-
 SEEDS = range(5)
 
 
 @pytest.fixture(scope="module")
-def solutions(seed_lab_problem):  # type: ignore[no-untyped-def]
-    return {s: lgp.solve(seed_lab_problem, lgp.SolveOptions(seed=s)) for s in SEEDS}
+def solutions(solved):  # type: ignore[no-untyped-def]
+    """The seed lab solved at each seed (the session's solves: seed 0 is the default one)."""
+    return {s: solved("seed_lab", seed=s) for s in SEEDS}
 
 
 def _distance_to_centre(a: np.ndarray, b: np.ndarray) -> float:

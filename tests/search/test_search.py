@@ -43,8 +43,10 @@ def test_best_first_order_on_the_sussman_anomaly_with_a_spare_block() -> None:
         "unstack(c,a) ; putdown(c) ; pickup(b) ; stack(b,c) ; pickup(a) ; stack(a,b)",
         "unstack(c,a) ; stack(c,d) ; pickup(b) ; stack(b,c) ; pickup(a) ; stack(a,b)",
         # length 8: deeper nodes first, so the skeleton sharing the longest f-optimal prefix comes first
-        "unstack(c,a) ; putdown(c) ; pickup(a) ; stack(a,d) ; pickup(b) ; stack(b,c) ; unstack(a,d) ; stack(a,b)",
-        "pickup(b) ; stack(b,d) ; unstack(c,a) ; putdown(c) ; unstack(b,d) ; stack(b,c) ; pickup(a) ; stack(a,b)",
+        ("unstack(c,a) ; putdown(c) ; pickup(a) ; stack(a,d) ; pickup(b) ; stack(b,c) ; "
+         "unstack(a,d) ; stack(a,b)"),
+        ("pickup(b) ; stack(b,d) ; unstack(c,a) ; putdown(c) ; unstack(b,d) ; stack(b,c) ; "
+         "pickup(a) ; stack(a,b)"),
     ]
     longer = leaves(task, 10)
     assert Counter(longer) == Counter(map(str, skeletons(task, 10)))  # the same skeletons, each once
@@ -84,16 +86,21 @@ def blocked():  # type: ignore[no-untyped-def]
     return lgp.load(BLOCKED)
 
 
+#: the options of `ranked` and of the session's `solved(BLOCKED, **RANKED)`: without round trips
+#: (tested on their own above), whose re-placements would be more skeletons to rank, found before
+#: the pruned subtree's nodes come up to be skipped; top_k=2: a third solution (4 s more) prunes
+#: and skips nothing these tests check
+RANKED = {"top_k": 2, "round_trips": 0}
+
+
 @pytest.fixture(scope="module")
 def ranked(blocked):  # type: ignore[no-untyped-def]
+    """The tree search's outcome (with its trace) on the blocked lab with the RANKED options."""
     from lgp.search.anytime import tree_search
     from lgp.solver import check_start
 
     check_start(blocked)
-    # without round trips (tested on their own above): their re-placements would be more
-    # skeletons to rank, found before the pruned subtree's nodes come up to be skipped;
-    # top_k=2: the third solution (4 s more) prunes and skips nothing that these tests check
-    return tree_search(blocked, lgp.SolveOptions(top_k=2, round_trips=0), time.perf_counter())
+    return tree_search(blocked, lgp.SolveOptions(**RANKED), time.perf_counter())
 
 
 def test_an_infeasible_prefix_is_refined_once_and_nothing_below_it_ever(ranked) -> None:  # type: ignore[no-untyped-def]
@@ -127,7 +134,7 @@ def test_solved_skeletons_are_ranked_by_path_cost(ranked) -> None:  # type: igno
 
 
 def test_result_lists_solved_then_failed_candidates(solved) -> None:  # type: ignore[no-untyped-def]
-    result = solved(BLOCKED, top_k=2)
+    result = solved(BLOCKED, **RANKED)
     assert result.status == "solved" and result.best is result.candidates[0]
     statuses = [c.status for c in result.candidates]
     assert statuses[:2] == ["solved", "solved"] and "infeasible" in statuses[2:]
@@ -151,14 +158,16 @@ def test_no_time_for_anything_is_a_budget_result(blocked) -> None:  # type: igno
     assert "budget" in result.reason
 
 
-def test_the_same_seed_gives_the_same_result_and_another_seed_another_path(blocked, solved) -> None:  # type: ignore
-    """A fresh solve repeats the session's earlier one of the same options (seed 0, two
-    solutions: five skeletons tried); seed 4 finds the first solution's skeleton on another
-    path. (Each path program takes 4 s here: seed 4 is asked for one solution only.)"""
-    a, b = solved(BLOCKED, top_k=2), lgp.solve(blocked, lgp.SolveOptions(top_k=2, seed=0))
-    assert [str(x.skeleton) for x in a.candidates] == [str(x.skeleton) for x in b.candidates]
-    assert [x.status for x in a.candidates] == [x.status for x in b.candidates]
-    assert np.array_equal(a.best.trajectory.q, b.best.trajectory.q)
+def test_the_same_seed_gives_the_same_result_and_another_seed_another_path(blocked, ranked, solved) -> None:  # type: ignore
+    """Two searches of the same options and seed (0), computed apart: the session's `lgp.solve`
+    and this module's `ranked` (a tree search of another load of the lab) list the same
+    candidates, the same best path. Seed 4 finds the first solution's skeleton on another path.
+    (Each path program takes 4 s here: seed 4 is asked for one solution only.)"""
+    a = solved(BLOCKED, **RANKED)
+    again = ranked.solved[:2] + ranked.failed[:2]  # what a Result lists: top_k solved, then top_k failed
+    assert [str(x.skeleton) for x in a.candidates] == [str(x.skeleton) for x in again]
+    assert [x.status for x in a.candidates] == [x.status for x in again]
+    assert np.array_equal(a.best.trajectory.q, ranked.solved[0].trajectory.q)
     first, other = solved(BLOCKED).best, lgp.solve(blocked, lgp.SolveOptions(seed=4)).best
     assert str(first.skeleton) == str(other.skeleton)
     assert not np.array_equal(first.trajectory.q, other.trajectory.q)
@@ -197,7 +206,8 @@ def test_a_hit_open_node_cap_is_reported(tmp_path: Path) -> None:
 
 
 def test_bench_prints_the_search_figures(tmp_path: Path) -> None:
-    proc = lgp_cli("bench", BLOCKED, "--repeat", "1", "--seeds", "2", cwd=tmp_path)  # solves in a fresh process
+    # in this process; `lgp bench` solves in a fresh one
+    proc = lgp_cli("bench", BLOCKED, "--repeat", "1", "--seeds", "2", cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
     head, row = proc.stdout.splitlines()[:2]
     for column in ("solved", "first", "best", "keyframes", "path", "tried", "kf-progs", "pruned", "peak MB",
@@ -206,7 +216,8 @@ def test_bench_prints_the_search_figures(tmp_path: Path) -> None:
     cells = row.split()
     assert cells[0] == "lab_blocked" and cells[1] == "2/2" and float(cells[2]) > 0 and float(cells[-3]) > 50
     assert int(cells[-4]) >= 1  # the shortest skeleton is refuted and pruned
-    assert float(cells[-2]) > float(cells[-1]) > 0  # a fresh process's load, then a load again (parsers built)
+    # a fresh process's load, then a load again (parsers built)
+    assert float(cells[-2]) > float(cells[-1]) > 0
 
 
 def test_bench_counts_the_runs_that_fail(tmp_path: Path) -> None:
@@ -233,7 +244,8 @@ def test_every_node_bounds_prune_before_expanding_and_refine_each_prefix_once(bl
     actions = out.solved[0].skeleton.actions
     assert all(actions[:k] in set(prefixes) for k in range(1, len(actions) + 1))
     pruned = [p for p, ok in out.trace if not ok]
-    assert pruned and not any(q[: len(p)] == p and q != p for p in pruned for q in prefixes[prefixes.index(p) + 1:])
+    assert pruned
+    assert not any(q[: len(p)] == p and q != p for p in pruned for q in prefixes[prefixes.index(p) + 1:])
 
 
 def test_a_learned_conflict_prunes_siblings_that_repeat_it(solved) -> None:  # type: ignore[no-untyped-def]

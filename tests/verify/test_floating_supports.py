@@ -53,7 +53,8 @@ def test_a_floating_goal_support_is_refused(tmp_path: Path, capsys, goal: str) -
     out, err = capsys.readouterr()
     assert rc == 1, out + err
     status = next(line for line in out.splitlines() if line.startswith("status"))
-    assert status.startswith("status    infeasible: the goal on(b1,goal) can never hold: support goal"), status
+    assert status.startswith("status    infeasible: the goal on(b1,goal) can never hold: support goal"), \
+        status
     assert "floats" in status, status
 
 

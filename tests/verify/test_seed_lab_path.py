@@ -68,7 +68,9 @@ def seed_in_collision(q: tuple[float, float]) -> bool:
     return math.hypot(q[0] - 0.5, q[1] - 0.5) <= 0.2
 
 
-def seed_straight_line_collision_free(q0: tuple[float, float], q1: tuple[float, float], steps: int = 50) -> bool:
+def seed_straight_line_collision_free(
+    q0: tuple[float, float], q1: tuple[float, float], steps: int = 50
+) -> bool:
     for i in range(steps + 1):
         alpha = i / steps
         if seed_in_collision(((1 - alpha) * q0[0] + alpha * q1[0], (1 - alpha) * q0[1] + alpha * q1[1])):
@@ -144,7 +146,8 @@ def test_certificate_holds_and_the_straight_line_would_not(solved, traj) -> None
     """(d) Every certificate check passes; the seed's straight-line check rejects the direct
     motions (start to end, pick to place) but accepts each step of the solved path: it bends."""
     assert solved.certificate.ok
-    assert [c.name for c in solved.certificate.checks] == ["well-formed", "fluents", "modes", "limits", "collisions"]
+    assert [c.name for c in solved.certificate.checks] == ["well-formed", "fluents", "modes", "limits",
+                                                           "collisions"]
     assert all(c.ok for c in solved.certificate.checks)
     k1, k2 = traj.keyframes[1], traj.keyframes[2]
     q = [tuple(p) for p in traj.q]
@@ -192,7 +195,8 @@ def _certify(problem, solved, traj):  # type: ignore[no-untyped-def]
 
 
 def _with(traj, q=None, box=None):  # type: ignore[no-untyped-def]
-    return replace(traj, q=traj.q if q is None else q, frames={"box": traj.frames["box"] if box is None else box})
+    return replace(traj, q=traj.q if q is None else q,
+                   frames={"box": traj.frames["box"] if box is None else box})
 
 
 def test_untampered_copy_certifies(seed_lab_problem, solved, traj) -> None:  # type: ignore[no-untyped-def]

@@ -60,10 +60,12 @@ def test_no_geometry_point_moves_more_than_its_bound(panda_world) -> None:  # ty
 
 def test_the_vectorised_bounds_are_the_per_body_ones(panda_world) -> None:  # type: ignore[no-untyped-def]
     bound = MotionBound(panda_world)
-    refs = [("link", "panda", g) for g in range(len(bound.links["panda"]))] + [("object", "b1"), ("obstacle", "table")]
+    refs = [("link", "panda", g) for g in range(len(bound.links["panda"]))]
+    refs += [("object", "b1"), ("obstacle", "table")]
     motion = bound.body_rows(refs, {"b1": "panda"}, {"b1": 0.04})
     dq = np.random.default_rng(2).normal(scale=0.003, size=9)
-    expected = [bound.link("panda", g, dq) for g in range(len(refs) - 2)] + [bound.held("panda", 0.04, dq), 0.0]
+    expected = [bound.link("panda", g, dq) for g in range(len(refs) - 2)]
+    expected += [bound.held("panda", 0.04, dq), 0.0]
     assert np.allclose(motion(dq), expected, rtol=1e-12, atol=0)
 
 
@@ -89,9 +91,9 @@ def test_a_point_robot_moves_by_its_prismatic_steps() -> None:
     assert bound.link("r", 0, np.array([0.003, -0.004])) == pytest.approx(0.007)
 
 
-def test_skipping_pairs_keeps_the_exact_minimum(monkeypatch, panda_world) -> None:  # type: ignore[no-untyped-def]
-    problem = lgp.load(MODELS / "panda_pick_place")
-    sol = lgp.solve(problem).best
+def test_skipping_pairs_keeps_the_exact_minimum(monkeypatch, panda_world, loaded, solved) -> None:  # type: ignore
+    problem = loaded("panda_pick_place")
+    sol = solved("panda_pick_place").best  # the session's (tests/conftest.py)
     switches, _ = problem.modes(sol.skeleton)
     fast = motion.sweep(problem.world, sol.trajectory, switches)
     # an infinite motion bound: every pair at every sample, and no bisection (it cannot settle anything)

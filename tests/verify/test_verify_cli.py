@@ -18,7 +18,6 @@ from typing import Any
 import numpy as np
 import pytest
 
-import lgp
 from lgp.cli import main
 from lgp.io.result_json import result_dict, write_result
 
@@ -32,24 +31,25 @@ FINGERS = (7, 8)
 LOW_REACH = [0.0077, 1.0612, -0.0103, -1.3637, 0.0192, 2.4318, 0.3859, 0.04, 0.04]
 
 
-def solved(folder: Path) -> dict[str, Any]:
-    problem = lgp.load(folder)
-    data = result_dict(problem, lgp.solve(problem))
+def solved_json(loaded, solved, folder: Path) -> dict[str, Any]:  # type: ignore[no-untyped-def]
+    """The result dict of the session's default solve of `folder` (tests/conftest.py): a new
+    dict each time, but the session's result is shared: do not edit it."""
+    data = result_dict(loaded(folder), solved(folder))
     assert data["status"] == "solved", data.get("reason")
     return data
 
 
 @pytest.fixture(scope="module")
-def pick_place_result() -> dict[str, Any]:
-    data = solved(PICK_PLACE)
+def pick_place_result(loaded, solved) -> dict[str, Any]:  # type: ignore[no-untyped-def]
+    data = solved_json(loaded, solved, PICK_PLACE)
     assert data["trajectory"]["keyframes"] == [0, 10, 20], data["trajectory"]["keyframes"]
     assert data["objects"]["b1"]["held"] == [{"robot": "panda", "from": 10, "to": 20, "grasp": "top"}]
     return data
 
 
 @pytest.fixture(scope="module")
-def tower3_result() -> dict[str, Any]:
-    return solved(TOWER3)
+def tower3_result(loaded, solved) -> dict[str, Any]:  # type: ignore[no-untyped-def]
+    return solved_json(loaded, solved, TOWER3)
 
 
 Verify = Callable[..., tuple[int, str, str]]
@@ -112,7 +112,7 @@ def test_an_untouched_tower_is_certified(verify, tower3_result) -> None:  # type
     assert rc == 0 and last_line(out) == "certified", out
 
 
-# ---------------------------------------------------------------- 2, 3. the hand against boxes it does not hold
+# ---------------------------------------------------------------- 2, 3. the hand against boxes not held
 
 
 def test_fingers_closed_through_a_released_box(verify, tower3_result) -> None:  # type: ignore[no-untyped-def]
@@ -313,7 +313,8 @@ def test_a_joint_past_its_limit(verify, pick_place_result) -> None:  # type: ign
     rc, out, _ = verify(edited(pick_place_result, bend))
     assert rc == 1, out
     assert last_line(out).startswith("not certified: "), out
-    assert any(x.startswith("FAIL limits: joint panda_joint4 = -0.0198 at point 15") for x in fail_lines(out)), out
+    failed = fail_lines(out)
+    assert any(x.startswith("FAIL limits: joint panda_joint4 = -0.0198 at point 15") for x in failed), out
 
 
 # ---------------------------------------------------------------- 13. bad input
