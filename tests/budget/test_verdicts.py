@@ -118,7 +118,7 @@ def test_bad_options_are_one_line_exit_2_and_write_nothing(argv, message, tmp_pa
 
 @pytest.mark.parametrize("kwargs", [{"top_k": 0}, {"prefix_bounds": "every_node"},
                                     {"keyframe_hessian": "flat"}, {"homotopy": "on"}, {"max_open": 0},
-                                    {"budget_s": float("inf")}, {"seed": 1.5}, {"max_length": -1}])
+                                    {"budget_s": float("nan")}, {"seed": 1.5}, {"max_length": -1}])
 def test_bad_options_in_the_api_raise_an_option_error_naming_the_option(kwargs) -> None:  # type: ignore[no-untyped-def]
     (name, _), = kwargs.items()
     with pytest.raises(lgp.LgpError, match=rf"^{name} = "):
