@@ -15,7 +15,7 @@ A pose is the 12-vector ``[vec(R) column-major (9); p (3) [m]]`` (see :mod:`lgp.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -97,7 +97,7 @@ def _coal_distance(
     """coal's signed distance [m] of pair ``pair``, retrying the fallback requests while EPA fails."""
     for req in requests:
         res.clear()  # GJK/EPA pairs keep the min over calls unless cleared
-        d = solver(t1, t2, req, res)
+        d = float(solver(t1, t2, req, res))
         if abs(d) < _FAILED:
             return d
     raise LgpError(f"signed distance: coal failed on pair {pair} at every tolerance (last value {d})")
@@ -132,12 +132,16 @@ class PairDistance:
 
     def distance(self, pose_a: tuple[np.ndarray, np.ndarray], pose_b: tuple[np.ndarray, np.ndarray]) -> float:
         """The signed distance [m] alone."""
-        return float(_coal_distance(self.solver, _transform(*pose_a), _transform(*pose_b), self.chain, self.result))
+        t1, t2 = _transform(*pose_a), _transform(*pose_b)
+        return float(_coal_distance(self.solver, t1, t2, self.chain, self.result))
 
-    def __call__(self, pose_a: tuple[np.ndarray, np.ndarray], pose_b: tuple[np.ndarray, np.ndarray]) -> DistanceSample:
+    def __call__(
+        self, pose_a: tuple[np.ndarray, np.ndarray], pose_b: tuple[np.ndarray, np.ndarray]
+    ) -> DistanceSample:
         """The signed distance with its witness points and normal."""
         d, res = self.distance(pose_a, pose_b), self.result
-        return DistanceSample(d, np.array(res.getNearestPoint1()), np.array(res.getNearestPoint2()), np.array(res.normal))
+        witness_a, witness_b = np.array(res.getNearestPoint1()), np.array(res.getNearestPoint2())
+        return DistanceSample(d, witness_a, witness_b, np.array(res.normal))
 
 
 def signed_distance(
@@ -152,12 +156,14 @@ def signed_distance(
 
 def _rotations(columns: np.ndarray) -> np.ndarray:
     """(M, 3, 3) C-contiguous rotations from a (12, M) pose array (vec(R) column-major)."""
-    return np.ascontiguousarray(columns[:9].T.reshape(-1, 3, 3).transpose(0, 2, 1))
+    rotations: np.ndarray = np.ascontiguousarray(columns[:9].T.reshape(-1, 3, 3).transpose(0, 2, 1))
+    return rotations
 
 
 def _vec_outer(n: np.ndarray, l: np.ndarray) -> np.ndarray:
     """(M, 9) rows ``vec(n_m l_m^T)`` column-major: entry ``i + 3 j`` is ``n_i l_j``."""
-    return np.einsum("mi,mj->mji", n, l).reshape(-1, 9)
+    rows: np.ndarray = np.einsum("mi,mj->mji", n, l).reshape(-1, 9)
+    return rows
 
 
 class Narrowphase:
@@ -216,7 +222,8 @@ class Narrowphase:
         (ca_, ra_), (cb_, rb_) = self.bounds
         wa = np.einsum("mij,mj->mi", ra, ca_) + pa[9:].T
         wb = np.einsum("mij,mj->mi", rb, cb_) + pb[9:].T
-        return np.linalg.norm(wb - wa, axis=1) - ra_ - rb_
+        bounds: np.ndarray = np.linalg.norm(wb - wa, axis=1) - ra_ - rb_
+        return bounds
 
     def _compute(self, pa: np.ndarray, pb: np.ndarray) -> Witnesses:
         """One narrow-phase pass over all pairs; pairs at or beyond the cap get d = cap, n = 0."""
@@ -263,7 +270,8 @@ def _poses(buffer: Any, m: int) -> np.ndarray:
     """(12, M) view of a dense 12 x M input buffer (column-major nonzeros); None means zeros."""
     if buffer is None:
         return np.zeros((12, m))
-    return np.frombuffer(buffer, dtype=np.float64).reshape(m, 12).T
+    poses: np.ndarray = np.frombuffer(buffer, dtype=np.float64).reshape(m, 12).T
+    return poses
 
 
 def _output(buffer: Any) -> np.ndarray:
@@ -347,7 +355,8 @@ class PairDistances(ca.Callback):
     def has_jacobian(self) -> bool:
         return True
 
-    def get_jacobian(self, name: str, inames: list, onames: list, opts: dict) -> ca.Function:
+    def get_jacobian(self, name: str, inames: Sequence[str], onames: Sequence[str],
+                     opts: Mapping[str, Any]) -> ca.Function:
         """The analytic, block-sparse Jacobian callback (kept alive on self)."""
         jacobian = _PairDistancesJacobian(name, self, inames, onames, opts)
         self._jacobians.append(jacobian)
@@ -357,7 +366,8 @@ class PairDistances(ca.Callback):
 class _PairDistancesJacobian(ca.Callback):
     """``(Pa, Pb, d) -> (∂d/∂Pa, ∂d/∂Pb)``, each M x 12M block-sparse; its Jacobian is zero."""
 
-    def __init__(self, name: str, parent: PairDistances, inames: list, onames: list, opts: dict) -> None:
+    def __init__(self, name: str, parent: PairDistances, inames: Sequence[str], onames: Sequence[str],
+                 opts: Mapping[str, Any]) -> None:
         ca.Callback.__init__(self)
         self.parent = parent
         self.size = parent.size
@@ -405,7 +415,8 @@ class _PairDistancesJacobian(ca.Callback):
     def has_jacobian(self) -> bool:
         return True
 
-    def get_jacobian(self, name: str, inames: list, onames: list, opts: dict) -> ca.Function:
+    def get_jacobian(self, name: str, inames: Sequence[str], onames: Sequence[str],
+                     opts: Mapping[str, Any]) -> ca.Function:
         """A structurally zero Jacobian: d is treated as linear in the poses."""
         ins = [ca.MX.sym(n, self.sparsity_in(i)) for i, n in enumerate(inames[:3])]
         ins += [ca.MX.sym(n, self.sparsity_out(i)) for i, n in enumerate(inames[3:])]

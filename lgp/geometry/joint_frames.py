@@ -5,9 +5,9 @@ has the world-frame Jacobian column ``(v_k, ω_k)``: the velocity of the world o
 angular velocity per unit q̇_k, from the motion subspace S of the joint j that owns k,
 ``ω_k = R_j S_ω``, ``v_k = R_j S_v + p_j × ω_k`` (Pinocchio's ``computeJointJacobians``, per
 coordinate of q rather than of velocity: a continuous joint's (cos θ, sin θ) moves as the
-rotation by θ = atan2(s, c), ∂θ/∂q = (−s, c)/(c² + s²)). A point w fixed to a joint moves by ``∂w/∂q_k = v_k + ω_k × w`` for
-every coordinate k in that joint's support (the joints from the root to it, `support`); the
-other columns do not move it.
+rotation by θ = atan2(s, c), ∂θ/∂q = (−s, c)/(c² + s²)). A point w fixed to a joint moves by
+``∂w/∂q_k = v_k + ω_k × w`` for every coordinate k in that joint's support (the joints from the
+root to it, `support`); the other columns do not move it.
 
 The expressions are the CasADi kinematics walked from the model (lgp.geometry.kinematics),
 mapped over the configurations and evaluated on numpy buffers: one call for all of them.
@@ -16,11 +16,15 @@ mapped over the configurations and evaluated on numpy buffers: one call for all 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import casadi as ca
 import numpy as np
 
 from lgp.geometry.pose import pose_column
+
+if TYPE_CHECKING:
+    from lgp.geometry.kinematics import Kinematics
 
 
 @dataclass
@@ -43,10 +47,11 @@ class NumericFunction:
         self.buffer, self._eval = fn.buffer()
         self.inputs = [np.zeros(fn.nnz_in(i)) for i in range(fn.n_in())]
         self.outputs = [np.zeros(fn.nnz_out(i)) for i in range(fn.n_out())]
+        # casadi's stubs add a size argument that the binding does not take (it reads the view's)
         for i, a in enumerate(self.inputs):
-            self.buffer.set_arg(i, memoryview(a))
+            self.buffer.set_arg(i, a.data)  # type: ignore[call-arg]
         for i, a in enumerate(self.outputs):
-            self.buffer.set_res(i, memoryview(a))
+            self.buffer.set_res(i, a.data)  # type: ignore[call-arg]
 
     def __call__(self, *args: np.ndarray) -> list[np.ndarray]:
         for buf, a in zip(self.inputs, args):
@@ -58,13 +63,13 @@ class NumericFunction:
 class JointFrames:
     """Evaluates every joint's placement and the Jacobian columns of one robot model."""
 
-    def __init__(self, kinematics: object) -> None:
-        self.model = kinematics.model  # type: ignore[attr-defined]
+    def __init__(self, kinematics: Kinematics) -> None:
+        self.model = kinematics.model
         self.njoints = int(self.model.njoints)
         self.nq = int(self.model.nq)
         self.support = self._support_masks()
         q = ca.SX.sym("q", self.nq)
-        poses = kinematics.joint_poses(q)  # type: ignore[attr-defined]
+        poses = kinematics.joint_poses(q)
         table = ca.horzcat(*[pose_column(p) for p in poses])
         columns = self._columns(q, poses, kinematics)
         self._one = ca.Function("joint_frames", [q], [ca.densify(table), ca.densify(columns)])
@@ -80,12 +85,12 @@ class JointFrames:
                     mask[j, m.idx_qs[a]:m.idx_qs[a] + m.nqs[a]] = True
         return mask
 
-    def _columns(self, q: ca.SX, poses: list, kinematics: object) -> ca.SX:
+    def _columns(self, q: ca.SX, poses: list, kinematics: Kinematics) -> ca.SX:
         """(6, nq) world Jacobian columns (v_k; ω_k), from each joint's motion subspace S
         (joint frame, constant for the supported joints): ω = R S_ω, v = R S_v + p × ω."""
         cols = []
         for j in range(1, self.njoints):
-            motion = kinematics.motion_subspace(j)  # type: ignore[attr-defined]
+            motion = kinematics.motion_subspace(j)
             r, p = poses[j]
             omega = r @ ca.DM(motion[3:])
             column = ca.vertcat(r @ ca.DM(motion[:3]) + ca.cross(p, omega), omega)

@@ -93,7 +93,7 @@ class Kinematics:
         """Short name of joint j, checked against the supported set (joint 0 is the universe)."""
         if j == 0:
             return "universe"
-        kind = self.model.joints[j].shortname()
+        kind = str(self.model.joints[j].shortname())
         if kind not in _SUPPORTED:
             raise LgpError(
                 f"Kinematics: joint '{self.model.names[j]}' has unsupported type {kind}; "

@@ -43,7 +43,8 @@ def rot_z(yaw: Any) -> Any:
     """
     if isinstance(yaw, (ca.SX, ca.MX, ca.DM)):
         c, s = ca.cos(yaw), ca.sin(yaw)
-        return ca.vertcat(ca.horzcat(c, -s, 0), ca.horzcat(s, c, 0), ca.horzcat(0, 0, 1))
+        # casadi's stubs overload horzcat per matrix type and take no union of them
+        return ca.vertcat(ca.horzcat(c, -s, 0), ca.horzcat(s, c, 0), ca.horzcat(0, 0, 1))  # type: ignore[arg-type]
     c, s = np.cos(yaw), np.sin(yaw)
     return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 

@@ -11,11 +11,18 @@ import site
 from dataclasses import dataclass
 from functools import cached_property, lru_cache
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from lgp.errors import LgpError
 from lgp.geometry.scene import RobotSpec
+
+if TYPE_CHECKING:  # imported lazily at run time; pinocchio has no stubs (its names are Any to mypy)
+    import pinocchio as pin
+
+    from lgp.geometry.joint_frames import JointFrames
+    from lgp.geometry.kinematics import Kinematics
 
 #: example-robot-data robots lgp knows by name: (URDF, SRDF, default gripper frame, finger joints)
 KNOWN_ROBOTS: dict[str, tuple[str, str, str | None, tuple[str, ...]]] = {
@@ -36,11 +43,15 @@ KNOWN_HANDS: dict[str, tuple[str, ...]] = {
 
 
 class RobotError(LgpError):
-    """A robot cannot be built as asked; the message lists what would be valid."""
+    """A robot cannot be built as asked; the message lists what would be valid. `file` is the
+    URDF or SRDF at fault (with `line` where known), None when the scene's entry is."""
 
-    def __init__(self, message: str, robot: str | None = None) -> None:
+    def __init__(self, message: str, robot: str | None = None, file: str | None = None,
+                 line: int | None = None) -> None:
         super().__init__(message)
         self.robot = robot
+        self.file = file
+        self.line = line
 
 
 @lru_cache(maxsize=1)
@@ -56,7 +67,8 @@ def robots_share_dir() -> Path:
 def resolve_model_files(model: str) -> tuple[str, str | None]:
     """URDF and SRDF paths for an example-robot-data name."""
     if model not in KNOWN_ROBOTS:
-        raise RobotError(f"unknown robot {model!r}; known: {', '.join(sorted(KNOWN_ROBOTS))}, or give a URDF path")
+        raise RobotError(f"unknown robot {model!r}; known: {', '.join(sorted(KNOWN_ROBOTS))}, "
+                         "or give a URDF path")
     urdf, srdf, _, _ = KNOWN_ROBOTS[model]
     robots = robots_share_dir() / "example-robot-data" / "robots"
     return str(robots / urdf), str(robots / srdf)
@@ -67,8 +79,8 @@ class Robot:
     """One robot of a scene; `q_start` and the limits are in the model's joint order."""
 
     spec: RobotSpec
-    model: object  # pinocchio.Model
-    geometry: object  # pinocchio.GeometryModel (convex shapes only)
+    model: pin.Model
+    geometry: pin.GeometryModel  # convex shapes only
     gripper_frame: int
     q_start: np.ndarray
     lower: np.ndarray
@@ -81,14 +93,14 @@ class Robot:
         return self.spec.name
 
     @cached_property
-    def kinematics(self):  # type: ignore[no-untyped-def]
+    def kinematics(self) -> Kinematics:
         """The CasADi kinematics of the model, one per robot so its FK functions are built once."""
         from lgp.geometry.kinematics import Kinematics
 
         return Kinematics(self.model)
 
     @cached_property
-    def joint_frames(self):  # type: ignore[no-untyped-def]
+    def joint_frames(self) -> JointFrames:
         """Numeric joint placements and Jacobian columns, one evaluator per robot."""
         from lgp.geometry.joint_frames import JointFrames
 
@@ -101,41 +113,50 @@ class Robot:
 
     @property
     def nq(self) -> int:
-        return int(self.model.nq)  # type: ignore[attr-defined]
+        return int(self.model.nq)
 
     def joint_names(self) -> list[str]:
         """One name per configuration coordinate (revolute and prismatic joints have one)."""
         m = self.model
         names: list[str] = []
-        for j in range(1, m.njoints):  # type: ignore[attr-defined]
-            nq = m.nqs[j]  # type: ignore[attr-defined]
-            names += [m.names[j]] if nq == 1 else [f"{m.names[j]}[{i}]" for i in range(nq)]  # type: ignore
+        for j in range(1, m.njoints):
+            nq = m.nqs[j]
+            names += [m.names[j]] if nq == 1 else [f"{m.names[j]}[{i}]" for i in range(nq)]
         return names
 
 
 def load_robot(spec: RobotSpec) -> Robot:
-    """Build the Pinocchio models of `spec`, with base pose, start and gripper resolved."""
+    """Build the Pinocchio models of `spec`, with base pose, start and gripper resolved. The URDF
+    and SRDF are checked first (lgp.geometry.robot_files), so Pinocchio sees only well-formed files."""
     import pinocchio as pin
 
+    from lgp.geometry.robot_files import check_srdf, check_urdf, pinocchio_errors
     from lgp.geometry.robot_geometry import collision_model
 
     urdf, srdf = (spec.urdf, spec.srdf) if spec.urdf else resolve_model_files(spec.model)
     if not os.path.isfile(urdf):
         raise RobotError(f"robot {spec.name}: URDF {urdf} not found")
-    model = pin.buildModelFromUrdf(urdf)
+    package_dirs = [str(robots_share_dir()), str(Path(urdf).parent)]
+    check_urdf(spec.name, urdf, package_dirs)
+    if srdf:
+        check_srdf(spec.name, srdf)
+    with pinocchio_errors(spec.name, urdf, "URDF"):
+        model = pin.buildModelFromUrdf(urdf)
     _apply_base(model, pin.SE3(spec.base[:3, :3], spec.base[:3, 3]))
     if spec.tool is not None:
         _add_tool(model, spec)
-    geom = collision_model(model, urdf, srdf, [str(robots_share_dir()), str(Path(urdf).parent)])
+    with pinocchio_errors(spec.name, urdf, "URDF"):
+        geom = collision_model(model, urdf, srdf, package_dirs)
     gripper = _gripper_frame(model, spec)
-    q_start = _start(model, spec, srdf)
+    with pinocchio_errors(spec.name, srdf or urdf, "SRDF" if srdf else "URDF"):
+        q_start = _start(model, spec, srdf)
     grip_geoms = _gripper_geoms(model, geom, spec, gripper)
     fingers = tuple(_joint_q_index(model, j, spec) for j in _finger_names(spec))
     return Robot(spec, model, geom, gripper, q_start, model.lowerPositionLimit.copy(),
                  model.upperPositionLimit.copy(), grip_geoms, fingers)
 
 
-def _apply_base(model, base) -> None:  # type: ignore[no-untyped-def]
+def _apply_base(model: pin.Model, base: pin.SE3) -> None:
     """Move everything attached to the universe by `base` (a pinocchio.SE3)."""
     for j in range(1, model.njoints):
         if model.parents[j] == 0:
@@ -145,7 +166,7 @@ def _apply_base(model, base) -> None:  # type: ignore[no-untyped-def]
             f.placement = base * f.placement
 
 
-def _add_tool(model, spec: RobotSpec) -> None:  # type: ignore[no-untyped-def]
+def _add_tool(model: pin.Model, spec: RobotSpec) -> None:
     """A frame `spec.gripper` at pose `spec.tool` in frame `spec.tool_parent`."""
     import pinocchio as pin
 
@@ -155,10 +176,11 @@ def _add_tool(model, spec: RobotSpec) -> None:  # type: ignore[no-untyped-def]
         raise RobotError(f"robot {spec.name}: unknown tool parent frame {parent!r}; frames: {frames}")
     pf = model.frames[model.getFrameId(parent)]
     placement = pf.placement * pin.SE3(spec.tool[:3, :3], spec.tool[:3, 3])  # type: ignore[index]
-    model.addFrame(pin.Frame(spec.gripper, pf.parentJoint, model.getFrameId(parent), placement, pin.FrameType.OP_FRAME))
+    model.addFrame(pin.Frame(spec.gripper, pf.parentJoint, model.getFrameId(parent), placement,
+                             pin.FrameType.OP_FRAME))
 
 
-def _gripper_frame(model, spec: RobotSpec) -> int:  # type: ignore[no-untyped-def]
+def _gripper_frame(model: pin.Model, spec: RobotSpec) -> int:
     if not model.existFrame(spec.gripper):
         frames = ", ".join(f.name for f in model.frames if f.name != "universe")
         raise RobotError(f"robot {spec.name}: unknown gripper frame {spec.gripper!r}; frames: {frames}")
@@ -171,14 +193,14 @@ def _finger_names(spec: RobotSpec) -> tuple[str, ...]:
     return KNOWN_ROBOTS[spec.model][3]
 
 
-def _joint_q_index(model, joint: str, spec: RobotSpec) -> int:  # type: ignore[no-untyped-def]
+def _joint_q_index(model: pin.Model, joint: str, spec: RobotSpec) -> int:
     if not model.existJointName(joint):
         names = ", ".join(model.names[1:])
         raise RobotError(f"robot {spec.name}: unknown joint {joint!r}; joints: {names}")
     return int(model.idx_qs[model.getJointId(joint)])
 
 
-def _start(model, spec: RobotSpec, srdf: str | None) -> np.ndarray:  # type: ignore[no-untyped-def]
+def _start(model: pin.Model, spec: RobotSpec, srdf: str | None) -> np.ndarray:
     """The start configuration: as given (list or joint->value), else SRDF `default`, else zeros."""
     import pinocchio as pin
 
@@ -193,12 +215,15 @@ def _start(model, spec: RobotSpec, srdf: str | None) -> np.ndarray:  # type: ign
             q[_joint_q_index(model, joint, spec)] = value
     elif spec.start is not None:
         if len(spec.start) != model.nq:
-            raise RobotError(f"robot {spec.name}: start has {len(spec.start)} values, the model has nq={model.nq}")
+            raise RobotError(f"robot {spec.name}: start has {len(spec.start)} values, "
+                             f"the model has nq={model.nq}")
         q = np.array(spec.start, dtype=float)
     return np.asarray(q, dtype=float)
 
 
-def _gripper_geoms(model, geom, spec: RobotSpec, gripper: int) -> tuple[int, ...]:  # type: ignore
+def _gripper_geoms(
+    model: pin.Model, geom: pin.GeometryModel, spec: RobotSpec, gripper: int
+) -> tuple[int, ...]:
     """Collision geometries of the hand: on the links named in the spec (or known for the robot),
     else every geometry on the gripper's joint and the joints below it."""
     wanted = spec.gripper_links
@@ -213,7 +238,7 @@ def _gripper_geoms(model, geom, spec: RobotSpec, gripper: int) -> tuple[int, ...
     return tuple(i for i, g in enumerate(geom.geometryObjects) if g.parentJoint in below)
 
 
-def _ancestors(model, j: int) -> set[int]:  # type: ignore[no-untyped-def]
+def _ancestors(model: pin.Model, j: int) -> set[int]:
     out = set()
     while j > 0:
         j = model.parents[j]

@@ -3,9 +3,16 @@
 from __future__ import annotations
 
 import os
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # imported lazily at run time; pinocchio has no stubs (its names are Any to mypy)
+    import numpy as np
+    import pinocchio as pin
 
 
-def collision_model(model, urdf: str, srdf: str | None, package_dirs: list[str]):  # type: ignore
+def collision_model(
+    model: pin.Model, urdf: str, srdf: str | None, package_dirs: list[str]
+) -> pin.GeometryModel:
     """A pinocchio.GeometryModel of `urdf` whose meshes are replaced by their convex hulls, with
     the self-collision pairs that the SRDF does not disable (adjacent links are never paired)."""
     import pinocchio as pin
@@ -24,7 +31,7 @@ def collision_model(model, urdf: str, srdf: str | None, package_dirs: list[str])
     return geom
 
 
-def _merge_per_frame(geom):  # type: ignore[no-untyped-def]
+def _merge_per_frame(geom: pin.GeometryModel) -> pin.GeometryModel:
     """One convex hull per link frame: several primitives on one link (the Panda's finger pads
     are four boxes each) become the hull of their corners, which cuts distance pairs 4x."""
     import coal
@@ -47,7 +54,7 @@ def _merge_per_frame(geom):  # type: ignore[no-untyped-def]
     return merged
 
 
-def _corners(g):  # type: ignore[no-untyped-def]
+def _corners(g: pin.GeometryObject) -> np.ndarray:
     """Points spanning a geometry, in its parent joint's frame."""
     import itertools
 
@@ -58,10 +65,11 @@ def _corners(g):  # type: ignore[no-untyped-def]
         local = np.array(list(itertools.product(*[(-h, h) for h in shape.halfSide])))
     else:
         local = np.array(shape.points())
-    return local @ np.array(g.placement.rotation).T + np.array(g.placement.translation)
+    corners: np.ndarray = local @ np.array(g.placement.rotation).T + np.array(g.placement.translation)
+    return corners
 
 
-def _remove_same_or_adjacent(model, geom) -> None:  # type: ignore[no-untyped-def]
+def _remove_same_or_adjacent(model: pin.Model, geom: pin.GeometryModel) -> None:
     """Geometries on one joint, or on a joint and its parent, touch by construction."""
     import pinocchio as pin
 

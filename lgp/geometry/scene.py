@@ -73,11 +73,21 @@ class RobotSpec:
 
 @dataclass(frozen=True)
 class SceneOptions:
-    """Geometric tolerances of one scene [m]."""
+    """Geometric tolerances of one scene [m] and its path resolution: `steps` path points per
+    action, `substeps` interpolated collision checks inside each step. Checked when built
+    (OptionError); a scene file's values are checked first, with file and line."""
 
     margin: float = 0.02
     steps: int = 10
     substeps: int = 1
+
+    def __post_init__(self) -> None:
+        from lgp.input_files import MAX_STEPS, MAX_SUBSTEPS, MAX_TOLERANCE
+        from lgp.option_checks import number
+
+        number("margin", self.margin, 0.0, MAX_TOLERANCE)
+        number("steps", self.steps, 1, MAX_STEPS, integer=True)
+        number("substeps", self.substeps, 1, MAX_SUBSTEPS, integer=True)
 
 
 @dataclass(frozen=True)

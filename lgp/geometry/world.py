@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from lgp.geometry.robot import Robot, RobotError, load_robot
-from lgp.geometry.scene import Body, Scene, Support
+from lgp.geometry.scene import Body, RobotSpec, Scene, Support
 
 BodyRef = tuple  # ("link", robot, index) | ("object", name) | ("obstacle", name)
 
@@ -78,12 +78,13 @@ def _carrier(scene: Scene, support: Support, tol: float = 1e-3) -> BodyRef | Non
     for b in scene.obstacles:
         local = np.linalg.inv(b.pose) @ np.array([(x0 + x1) / 2, (y0 + y1) / 2, support.height, 1.0])
         half = np.abs(b.footprint()[0])
-        if b.pose[2, 2] > 0.999 and abs(local[2] - b.half_height()) <= tol and (np.abs(local[:2]) <= half).all():
+        on_top = abs(local[2] - b.half_height()) <= tol and (np.abs(local[:2]) <= half).all()
+        if b.pose[2, 2] > 0.999 and on_top:
             return ("obstacle", b.name)
     return None
 
 
-def _load(spec):  # type: ignore[no-untyped-def]
+def _load(spec: RobotSpec) -> Robot:
     """`load_robot`, its error tagged with the robot's name."""
     try:
         return load_robot(spec)

@@ -43,7 +43,8 @@ class Schema:
         used = {t for atom in self.atoms() for t in atom.args if is_variable(t)}
         used |= {t for pair in self.equal | self.unequal for t in pair if is_variable(t)}
         if used - declared or len(declared) != len(self.params):
-            raise ValueError(f"schema {self.name}: undeclared or repeated variables {sorted(used - declared)}")
+            raise ValueError(f"schema {self.name}: undeclared or repeated variables "
+                             f"{sorted(used - declared)}")
 
     def atoms(self) -> Iterator[Atom]:
         """Every atom mentioned in pre, pre⁻, add or del."""
@@ -74,17 +75,33 @@ def _checks(schema: Schema, static: Callable[[str], bool], init: State) -> list[
     order = {v: i for i, (v, _) in enumerate(schema.params)}
     checks: list[Check] = []
     for atom in (a for a in schema.pre if static(a.predicate)):
-        checks.append((_depth(atom.args, order), lambda s, atom=atom: substitute(atom, s) in init))
+        checks.append((_depth(atom.args, order), _initially(atom, init, True)))
     for atom in (a for a in schema.pre_neg if static(a.predicate)):
-        checks.append((_depth(atom.args, order), lambda s, atom=atom: substitute(atom, s) not in init))
+        checks.append((_depth(atom.args, order), _initially(atom, init, False)))
     for x, y in schema.equal:
-        checks.append((_depth((x, y), order), lambda s, x=x, y=y: s.get(x, x) == s.get(y, y)))
+        checks.append((_depth((x, y), order), _same(x, y, True)))
     for x, y in schema.unequal:
-        checks.append((_depth((x, y), order), lambda s, x=x, y=y: s.get(x, x) != s.get(y, y)))
+        checks.append((_depth((x, y), order), _same(x, y, False)))
     return checks
 
 
-def _bindings(schema: Schema, domains: Sequence[Sequence[str]], checks: list[Check]) -> Iterator[dict[str, str]]:
+def _initially(atom: Atom, init: State, holds: bool) -> Callable[[Binding], bool]:
+    """The test that σ(atom) is in s_0 (`holds`) or is not."""
+    if holds:
+        return lambda s: substitute(atom, s) in init
+    return lambda s: substitute(atom, s) not in init
+
+
+def _same(x: str, y: str, equal: bool) -> Callable[[Binding], bool]:
+    """The test that σ(x) = σ(y) (`equal`) or σ(x) ≠ σ(y)."""
+    if equal:
+        return lambda s: s.get(x, x) == s.get(y, y)
+    return lambda s: s.get(x, x) != s.get(y, y)
+
+
+def _bindings(
+    schema: Schema, domains: Sequence[Sequence[str]], checks: list[Check]
+) -> Iterator[dict[str, str]]:
     """Backtracking over x_1..x_k; each check runs as soon as its variables are bound."""
     by_depth: dict[int, list[Callable[[Binding], bool]]] = {}
     for depth, test in checks:
@@ -111,7 +128,8 @@ def instantiate(schema: Schema, sigma: Binding) -> Action:
         return frozenset(substitute(atom, sigma) for atom in atoms)
 
     args = tuple(sigma[v] for v, _ in schema.params)
-    return Action(schema.name, args, part(schema.pre), part(schema.pre_neg), part(schema.add), part(schema.delete))
+    return Action(schema.name, args, part(schema.pre), part(schema.pre_neg), part(schema.add),
+                  part(schema.delete))
 
 
 def ground(
@@ -121,11 +139,16 @@ def ground(
     init: State,
     prune_static: bool = True,
 ) -> tuple[Action, ...]:
-    """All σ(a) over type-compatible objects (whose static preconditions hold in s_0), sorted by signature."""
+    """All σ(a) over type-compatible objects (whose static preconditions hold in s_0), sorted by
+    signature."""
     fluent = fluent_predicates(schemas)
-    actions = []
+    actions: list[Action] = []
+    members: dict[str, list[str]] = {}  # per parameter type, computed once (not per schema and parameter)
     for schema in schemas:
-        domains = [sorted(o for o, t in objects.items() if types.is_subtype(t, pt)) for _, pt in schema.params]
+        for _, pt in schema.params:
+            if pt not in members:
+                members[pt] = sorted(o for o, t in objects.items() if types.is_subtype(t, pt))
+        domains = [members[pt] for _, pt in schema.params]
         checks = _checks(schema, lambda p: prune_static and p not in fluent, init)
         actions.extend(instantiate(schema, sigma) for sigma in _bindings(schema, domains, checks))
     return tuple(sorted(actions, key=lambda a: a.signature))

@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from lgp.errors import InputError
+from lgp.input_files import MAX_PDDL_BYTES, MAX_PDDL_DEPTH, read_text
 
 SUPPORTED_REQUIREMENTS = ("strips", "typing", "negative-preconditions", "equality")
 SUPPORTED_TEXT = "lgp supports " + ", ".join(f":{r}" for r in SUPPORTED_REQUIREMENTS)
@@ -34,17 +35,20 @@ class Source:
 
     @classmethod
     def read(cls, path: str | Path) -> Source:
-        """Read a UTF-8 text file; InputError if missing, a directory, unreadable or binary."""
-        try:
-            return cls(str(path), Path(path).read_text(encoding="utf-8"))
-        except FileNotFoundError:
-            raise InputError(path, "file not found") from None
-        except IsADirectoryError:
-            raise InputError(path, "is a directory, not a PDDL file") from None
-        except PermissionError:
-            raise InputError(path, "permission denied") from None
-        except UnicodeDecodeError as exc:
-            raise InputError(path, f"not a UTF-8 text file (byte {exc.start})") from None
+        """Read a UTF-8 text file within the PDDL cap; InputError if missing, not a regular file, too
+        large, binary, not UTF-8, or nested deeper than lgp parses (lgp.input_files)."""
+        source = cls(str(path), read_text(path, MAX_PDDL_BYTES, "PDDL"))
+        source.check_depth()
+        return source
+
+    def check_depth(self) -> None:
+        """Refuse parentheses nested deeper than MAX_PDDL_DEPTH (the parser would recurse or crawl)."""
+        depth = 0
+        for match in re.finditer(r"[()]", self.code):
+            depth += 1 if match.group() == "(" else -1
+            if depth > MAX_PDDL_DEPTH:
+                raise self.error(f"parentheses nested more than {MAX_PDDL_DEPTH} deep",
+                                 self.line_at(match.start()))
 
     @cached_property
     def code(self) -> str:
@@ -129,14 +133,15 @@ def _tracebacklimit_kept() -> Iterator[None]:
 
 
 def parse_with(parser: Callable[[str], Any], source: Source) -> Any:
-    """parser(source.path), with every failure translated into an InputError for source."""
+    """parser(source.text) (the text read within its cap, not the file again), with every failure
+    translated into an InputError for source."""
     from lark.exceptions import UnexpectedInput
 
     from lgp.logic.pddl_syntax import syntax_error
 
     with _tracebacklimit_kept():
         try:
-            return parser(source.path)
+            return parser(source.text)
         except UnexpectedInput as exc:
             raise syntax_error(source, exc) from None
         except Exception as exc:  # the library raises many kinds; none may escape as a traceback
@@ -185,7 +190,8 @@ def requirement_error(source: Source, requirement: str) -> InputError:
 def _missing_body_error(source: Source) -> InputError | None:
     """The library crashes on an action without :precondition or :effect; say which one."""
     for match in re.finditer(rf"\(\s*:action\s+({_NAME_CHAR}+)", source.code, re.IGNORECASE):
-        body = source.code[match.end():].split(":action", 1)[0].lower()
+        end = source.code.find(":action", match.end())
+        body = source.code[match.end():end if end >= 0 else None].lower()
         for part in (":precondition", ":effect"):
             if part not in body:
                 message = (f"action {match.group(1)} has no {part} (the pddl library requires one; "

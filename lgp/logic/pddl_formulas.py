@@ -101,6 +101,8 @@ def _negation(argument: Any, place: Place) -> Literals:
 def unsupported(formula: Any, place: Place) -> InputError:
     """Name the construct and the requirement it would need."""
     name = kind(formula)
+    keyword: str | None
+    requirement: str | None
     if name.startswith("numeric."):
         keyword = _NUMERIC.get(name.removeprefix("numeric."), None)
         requirement = "numeric-fluents"

@@ -60,12 +60,14 @@ def read_domain(domain: Any, source: Source) -> tuple[Vocabulary, tuple[Schema, 
     """The vocabulary and action schemas of a parsed pddl Domain."""
     requirements = _requirements(domain.requirements, source)
     if domain.derived_predicates:
-        raise source.error(f"derived predicates are not supported ({SUPPORTED_TEXT})", source.find_form(":derived"))
+        raise source.error(f"derived predicates are not supported ({SUPPORTED_TEXT})",
+                           source.find_form(":derived"))
     types = TypeHierarchy.from_mapping({_lower(t): _lower(p) if p else None for t, p in domain.types.items()})
     constants = _typed_names(domain.constants, types, source, "constant")
     predicates = _predicates(domain.predicates, types, source)
     vocabulary = Vocabulary(_lower(domain.name), requirements, types, constants, predicates)
-    schemas = tuple(_schema(a, vocabulary, source) for a in sorted(domain.actions, key=lambda a: _lower(a.name)))
+    actions = sorted(domain.actions, key=lambda a: _lower(a.name))
+    schemas = tuple(_schema(a, vocabulary, source) for a in actions)
     names = Counter(s.name for s in schemas)
     for name in sorted(n for n, count in names.items() if count > 1):
         raise source.error(f"action {name} is defined twice", source.find_form(f":action {name}"))
@@ -90,7 +92,8 @@ def _single_type(term: Any, types: TypeHierarchy, source: Source, what: str) -> 
     """The one declared type of a typed name or variable (`object` if untyped)."""
     tags = sorted(_lower(t) for t in term.type_tags)
     if len(tags) > 1:
-        raise source.error(f"{what} has an (either ...) type, which is not supported", source.find_form("either"))
+        raise source.error(f"{what} has an (either ...) type, which is not supported",
+                           source.find_form("either"))
     type_name = tags[0] if tags else ROOT
     if type_name not in types.types:
         raise source.error(f"{what} has undeclared type {type_name}", source.find_token(type_name))
@@ -106,7 +109,8 @@ def _typed_names(terms: Iterable[Any], types: TypeHierarchy, source: Source, wha
     return found
 
 
-def _predicates(predicates: Iterable[Any], types: TypeHierarchy, source: Source) -> dict[str, tuple[str, ...]]:
+def _predicates(predicates: Iterable[Any], types: TypeHierarchy,
+                source: Source) -> dict[str, tuple[str, ...]]:
     """{predicate: argument types}; InputError if a predicate is declared twice."""
     found: dict[str, tuple[str, ...]] = {}
     for p in sorted(predicates, key=lambda p: (_lower(p.name), len(p.terms))):
@@ -114,7 +118,8 @@ def _predicates(predicates: Iterable[Any], types: TypeHierarchy, source: Source)
         if name in found:
             line = source.find_form(name, section(":predicates"))
             raise source.error(f"predicate {name} is declared twice", line)
-        found[name] = tuple(_single_type(v, types, source, f"argument ?{_lower(v.name)} of {name}") for v in p.terms)
+        found[name] = tuple(_single_type(v, types, source, f"argument ?{_lower(v.name)} of {name}")
+                            for v in p.terms)
     return found
 
 
@@ -127,8 +132,8 @@ def _schema(action: Any, vocabulary: Vocabulary, source: Source) -> Schema:
     effect = conjunction(action.effect, Place(source, f"the effect of action {name}", at))
     _check_effect(effect, Place(source, f"the effect of action {name}", at))
     if pre.neg and "negative-preconditions" not in vocabulary.requirements:
-        raise source.error(f"negative precondition in action {name} needs requirement :negative-preconditions "
-                           "in (:requirements ...)", source.find(_NEGATED_ATOM, at))
+        raise source.error(f"negative precondition in action {name} needs requirement "
+                           ":negative-preconditions in (:requirements ...)", source.find(_NEGATED_ATOM, at))
     lift = _Lifter(vocabulary, frozenset(v for v, _ in params), source, at, f"action {name}")
     return Schema(name, params, lift.atoms(pre.pos), lift.atoms(pre.neg), lift.atoms(effect.pos),
                   lift.atoms(effect.neg), lift.pairs(pre.equal), lift.pairs(pre.unequal))
@@ -137,12 +142,14 @@ def _schema(action: Any, vocabulary: Vocabulary, source: Source) -> Schema:
 _NEGATED_ATOM = r"\(\s*not\s*\(\s*(?!=)"
 
 
-def _parameters(action: Any, name: str, vocabulary: Vocabulary, source: Source) -> tuple[tuple[str, str], ...]:
+def _parameters(action: Any, name: str, vocabulary: Vocabulary,
+                source: Source) -> tuple[tuple[str, str], ...]:
     """((?x, type), ...) in declaration order; InputError on a repeated variable."""
     params = []
     for v in action.parameters:
         variable = f"?{_lower(v.name)}"
-        params.append((variable, _single_type(v, vocabulary.types, source, f"parameter {variable} of action {name}")))
+        what = f"parameter {variable} of action {name}"
+        params.append((variable, _single_type(v, vocabulary.types, source, what)))
     if len({v for v, _ in params}) != len(params):
         raise source.error(f"action {name} has a repeated parameter", source.find(section(f":action {name}")))
     return tuple(params)
@@ -172,12 +179,14 @@ class _Lifter:
             return name
         name = _lower(term.name)
         if name not in self.vocabulary.constants:
-            raise self.source.error(f"undefined constant {name} in {self.where}", self.source.find_token(name, self.at))
+            raise self.source.error(f"undefined constant {name} in {self.where}",
+                                    self.source.find_token(name, self.at))
         return name
 
     def atom(self, predicate: Any) -> Atom:
         args = tuple(self.term(t) for t in predicate.terms)
-        _check_signature(_lower(predicate.name), args, self.vocabulary, Place(self.source, self.where, self.at))
+        place = Place(self.source, self.where, self.at)
+        _check_signature(_lower(predicate.name), args, self.vocabulary, place)
         return Atom(_lower(predicate.name), args)
 
     def atoms(self, predicates: Iterable[Any]) -> frozenset[Atom]:
@@ -201,7 +210,8 @@ def _check_signature(name: str, args: tuple[str, ...], vocabulary: Vocabulary, p
 
 
 def read_problem(
-    problem: Any, source: Source, vocabulary: Vocabulary, schemas: tuple[Schema, ...], prune_static: bool = True
+    problem: Any, source: Source, vocabulary: Vocabulary, schemas: tuple[Schema, ...],
+    prune_static: bool = True,
 ) -> Task:
     """The ground Task of a parsed pddl Problem over a domain's vocabulary and schemas."""
     _check_domain_name(problem, source, vocabulary)
@@ -245,8 +255,8 @@ def _check_ground_size(schemas: tuple[Schema, ...], objects: Mapping[str, str], 
 def _check_domain_name(problem: Any, source: Source, vocabulary: Vocabulary) -> None:
     wanted = _lower(problem.domain_name)
     if wanted != vocabulary.name:
-        raise source.error(f"problem is for domain {wanted}, but the domain file defines domain {vocabulary.name}",
-                           source.find_form(":domain"))
+        raise source.error(f"problem is for domain {wanted}, but the domain file defines domain "
+                           f"{vocabulary.name}", source.find_form(":domain"))
 
 
 def _objects(terms: Iterable[Any], vocabulary: Vocabulary, source: Source) -> dict[str, str]:
@@ -270,7 +280,8 @@ class _Grounder:
         place = Place(self.source, "the initial state", section(":init"))
         name = type(formula).__name__
         if name == "Not":
-            raise place.error("negative literal in the initial state (:init lists the true atoms only)", "not")
+            raise place.error("negative literal in the initial state (:init lists the true atoms only)",
+                              "not")
         if name != "Predicate":
             raise place.error(f"numeric fluent in the initial state is not supported ({SUPPORTED_TEXT})", "=")
         return self.atom(formula, place)
@@ -289,8 +300,8 @@ class _Grounder:
         _check_signature(name, args, self.vocabulary, place)
         for i, (arg, wanted) in enumerate(zip(args, self.vocabulary.predicates[name]), 1):
             if not self.vocabulary.types.is_subtype(self.objects[arg], wanted):
-                raise self.source.error(f"object {arg} has type {self.objects[arg]}, but argument {i} of {name} "
-                                        f"must be {wanted} (in {place.where})",
+                raise self.source.error(f"object {arg} has type {self.objects[arg]}, but argument {i} of "
+                                        f"{name} must be {wanted} (in {place.where})",
                                         self.source.find_token(arg, place.section))
         return Atom(name, args)
 

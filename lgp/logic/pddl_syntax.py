@@ -64,7 +64,7 @@ def _word_at(text: str, offset: int) -> str:
 
 def _previous_type(exc: Any) -> str | None:
     history = getattr(exc, "token_history", None) or ()
-    return history[-1].type if history else None
+    return getattr(history[-1], "type", None) if history else None  # lark puts None there at the start
 
 
 def _open_section(source: Source, offset: int | None) -> str | None:

@@ -33,7 +33,8 @@ class Skeleton:
 
     def __post_init__(self) -> None:
         if len(self.states) != len(self.actions) + 1:
-            raise ValueError(f"a skeleton of {len(self.actions)} actions needs {len(self.actions) + 1} states")
+            n = len(self.actions)
+            raise ValueError(f"a skeleton of {n} actions needs {n + 1} states")
 
     def __len__(self) -> int:
         return len(self.actions)
@@ -112,7 +113,8 @@ class StateGraph:
     def goal_distance(self, s: State) -> int | None:
         """d(s): fewest actions from s to a goal state; None if unreachable (or s not reachable from s_0)."""
         if self.truncated:
-            raise LgpError(f"state graph truncated at {len(self.states)} states: goal distances are not exact")
+            raise LgpError(f"state graph truncated at {len(self.states)} states: "
+                           "goal distances are not exact")
         i = self.index.get(s)
         return None if i is None else self.distances[i]
 

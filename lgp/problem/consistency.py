@@ -25,13 +25,16 @@ def check_names(task: Task, scene: Scene, refinement: Refinement, doc: YamlDoc) 
     kinds = _kinds(scene)
     for s in scene.supports:
         if s.body is not None and s.body not in kinds["object"] | {b.name for b in scene.obstacles}:
-            raise doc.error(f"body {s.body!r} is no obstacle or object of the scene", "supports", s.name, "body")
+            raise doc.error(f"body {s.body!r} is no obstacle or object of the scene",
+                            "supports", s.name, "body")
     for atom in sorted(task.init | task.goal.pos | task.goal.neg):
         decl = refinement.fluents.get(atom.predicate)
         if decl is None:
             continue
         for role, name in zip(decl.roles, atom.args):
             if name not in kinds[role]:
-                raise doc.error(f"PDDL object {name!r} (in {atom}) has no entry in the scene's {SECTIONS[role]}")
+                raise doc.error(f"PDDL object {name!r} (in {atom}) has no entry in the scene's "
+                                f"{SECTIONS[role]}")
     if len(scene.robots) > 1 and any(d.robot is None for d in refinement.switches.values()):
-        raise doc.error("several robots: every action of refinement.yaml must name its 'robot' parameter", "robots")
+        raise doc.error("several robots: every action of refinement.yaml must name its 'robot' parameter",
+                        "robots")

@@ -10,6 +10,8 @@ from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
 
+import numpy as np
+
 from lgp.errors import InputError
 from lgp.geometry.scene import Scene
 from lgp.geometry.world import World
@@ -17,6 +19,7 @@ from lgp.logic.strips import Task
 from lgp.modes.declaration import Refinement
 from lgp.modes.modes import Mode, Switch, ground_switch, initial_mode, mode_sequence
 from lgp.modes.tolerances import Tolerances
+from lgp.problem.yaml_file import YamlDoc
 
 
 @dataclass
@@ -32,6 +35,10 @@ class Problem:
     files: dict[str, str] = field(default_factory=dict)
     robot_lines: dict[str, int | None] = field(default_factory=dict)
     body_lines: dict[str, int | None] = field(default_factory=dict)  # robots' start, objects, obstacles
+
+    def __repr__(self) -> str:
+        return (f"Problem({self.name!r}, path={self.path!r}, robots={[r.name for r in self.scene.robots]}, "
+                f"objects={[b.name for b in self.scene.objects]}, actions={len(self.task.actions)})")
 
     def line_of(self, text: str) -> int | None:
         """The scene line of the first body `text` names (objects first, then robots, obstacles)."""
@@ -51,7 +58,10 @@ class Problem:
         try:
             return build_world(self.scene)
         except RobotError as e:
-            raise InputError(self.files.get("scene", self.path), str(e), self.robot_lines.get(e.robot or "")) from None
+            if e.file is not None:  # the URDF or SRDF is at fault
+                raise InputError(e.file, str(e), e.line) from None
+            scene = self.files.get("scene", self.path)
+            raise InputError(scene, str(e), self.robot_lines.get(e.robot or "")) from None
 
     @cached_property
     def tolerances(self) -> Tolerances:
@@ -72,14 +82,17 @@ class Problem:
 
 
 def problem_files(path: str | Path) -> dict[str, Path]:
-    """The four files of a problem given as its folder or its problem.pddl."""
+    """The problem and scene files of a problem given as its folder or its problem .pddl file."""
     p = Path(path)
     if not p.exists():
         raise InputError(p, "no such file or folder")
+    if not p.is_dir() and (not p.is_file() or p.suffix.lower() != ".pddl"):
+        raise InputError(p, "not a problem: give a problem folder (with problem.pddl and scene.yaml) "
+                            "or its problem .pddl file")
     folder = p if p.is_dir() else p.parent
     files = {"problem": p if p.is_file() else folder / "problem.pddl", "scene": folder / "scene.yaml"}
     for file in files.values():
-        if not file.is_file():
+        if not file.exists():
             raise InputError(file, "file not found (a problem folder needs problem.pddl and scene.yaml)")
     return files
 
@@ -89,11 +102,11 @@ def load(path: str | Path) -> Problem:
     from lgp.logic.pddl_reader import load_task_and_domain
     from lgp.problem.consistency import check_names
     from lgp.problem.refinement_file import read_refinement
-    from lgp.problem.scene_file import read_scene
+    from lgp.problem.scene_file import domain_folder, read_scene
 
     files = problem_files(path)
     scene, doc = read_scene(files["scene"])
-    domain_dir = files["scene"].parent / str(doc.data.get("domain", "."))
+    domain_dir = domain_folder(doc)
     files["domain"] = domain_dir / "domain.pddl"
     files["refinement"] = domain_dir / "refinement.yaml"
     task, vocabulary, schemas = load_task_and_domain(files["domain"], files["problem"])
@@ -106,5 +119,22 @@ def load(path: str | Path) -> Problem:
     bodies = {b.name: doc.line("objects", b.name) for b in scene.objects}
     bodies |= {r.name: doc.line("robots", r.name, "start") for r in scene.robots}  # else the robot's line
     bodies |= {b.name: doc.line("obstacles", b.name) for b in scene.obstacles}
-    return Problem(name, str(path), task, scene, refinement, params, {k: str(v) for k, v in files.items()}, lines,
-                   bodies)
+    problem = Problem(name, str(path), task, scene, refinement, params, {k: str(v) for k, v in files.items()},
+                      lines, bodies)
+    check_start_limits(problem.world, doc)  # the robots are built here: a bad URDF is bad input of load
+    return problem
+
+
+def check_start_limits(world: World, doc: YamlDoc) -> None:
+    """Each robot's start lies within its joint limits (up to the joint tolerance), else an
+    InputError at the scene's `start` (or the robot's entry, for the SRDF's default pose)."""
+    tol = Tolerances().joint
+    for robot in world.robots.values():
+        names = robot.joint_names()
+        for i in np.flatnonzero((robot.q_start < robot.lower - tol) | (robot.q_start > robot.upper + tol)):
+            value, lo, hi = robot.q_start[i], robot.lower[i], robot.upper[i]
+            given = doc.data["robots"][robot.name].get("start")
+            keys = ("robots", robot.name, "start") if given is not None else ("robots", robot.name)
+            where = "" if given is not None else "the SRDF's default start: "
+            raise doc.error(f"{where}{names[i]} = {value:g} is outside its limits [{lo:.2f}, {hi:.2f}]",
+                            *keys)

@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from lgp.input_files import MAX_TOLERANCE
 from lgp.modes.declaration import (
     APPROACH,
     GRASP_KINDS,
@@ -15,8 +16,13 @@ from lgp.modes.declaration import (
     Refinement,
     SwitchDecl,
 )
-from lgp.problem.yaml_file import YamlDoc
+from lgp.problem.values import known_keys, number
+from lgp.problem.yaml_file import YamlDoc, shown
 
+#: every key of the file
+TOP_KEYS = ("actions", "fluents", "stack_tolerance", "approach")
+#: every key a fluent entry may have (an entry may also be the meaning alone)
+FLUENT_KEYS = ("meaning", "args")
 ROLE_KEYS = ("robot", "to", "object", "support")
 #: every key a switch entry may have
 SWITCH_KEYS = ("switch", *ROLE_KEYS, "grasp", "placement")
@@ -33,6 +39,7 @@ def read_refinement(path: str | Path, params: dict[str, tuple[str, ...]],
                     arity: dict[str, int]) -> Refinement:
     """Parse `path`; `params` are each action schema's parameter names, `arity` each predicate's."""
     doc = YamlDoc(path)
+    known_keys(doc, doc.data, TOP_KEYS)
     actions = doc.data.get("actions") or {}
     fluents = doc.data.get("fluents") or {}
     if not isinstance(actions, dict) or not isinstance(fluents, dict):
@@ -44,17 +51,16 @@ def read_refinement(path: str | Path, params: dict[str, tuple[str, ...]],
 
 
 def _length(doc: YamlDoc, value: Any, *keys: str) -> float:
-    """A finite, non-negative length [m]."""
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 <= float(value) < float("inf"):
-        raise doc.error("expected a finite length >= 0 [m]", *keys)
-    return float(value)
+    """A finite length in [0, MAX_TOLERANCE] [m] (a tolerance or an approach distance)."""
+    return number(doc, value, *keys, lo=0.0, hi=MAX_TOLERANCE)
 
 
 def _approach(doc: YamlDoc) -> tuple[tuple[str, float], ...]:
     """Pre-grasp / post-release distances per grasp kind: the defaults, overridden by `approach`."""
     given = doc.data.get("approach") or {}
     if not isinstance(given, dict):
-        raise doc.error(f"expected a mapping of grasp kind to distance [m] ({', '.join(GRASP_KINDS)})", "approach")
+        raise doc.error(f"expected a mapping of grasp kind to distance [m] ({', '.join(GRASP_KINDS)})",
+                        "approach")
     out = dict(APPROACH)
     for kind, value in given.items():
         _one_of(doc, kind, GRASP_KINDS, "approach")
@@ -72,10 +78,12 @@ def _switch(doc: YamlDoc, name: str, entry: Any, params: dict[str, tuple[str, ..
     _one_of(doc, kind, SWITCH_KINDS, *keys, "switch")
     unknown = sorted(str(k) for k in entry if k not in SWITCH_KEYS)
     if unknown:
-        raise doc.error(f"unknown key {unknown[0]!r} (keys: {', '.join(SWITCH_KEYS)})", *keys, unknown[0])
+        raise doc.error(f"unknown key {shown(unknown[0])} (keys: {', '.join(SWITCH_KEYS)})",
+                        *keys, unknown[0])
     for role in ROLE_KEYS:
         if role in entry and entry[role] not in params[name]:
-            raise doc.error(f"{entry[role]!r} is not a parameter of {name} ({', '.join(params[name])})", *keys, role)
+            raise doc.error(f"{shown(entry[role])} is not a parameter of {name} ({', '.join(params[name])})",
+                            *keys, role)
     for role, what in REQUIRED_ROLES[str(kind)].items():
         if role not in entry:
             raise doc.error(f"missing {role!r} (the parameter naming {what})", *keys)
@@ -92,13 +100,23 @@ def _switch(doc: YamlDoc, name: str, entry: Any, params: dict[str, tuple[str, ..
 def _fluent(doc: YamlDoc, predicate: str, entry: Any, arity: dict[str, int]) -> FluentDecl:
     keys = ("fluents", predicate)
     if predicate in ("True", "False"):
-        raise doc.error("YAML reads unquoted on/off/yes/no as booleans: quote the predicate name (\"on\")", "fluents")
+        raise doc.error("YAML reads unquoted on/off/yes/no as booleans: quote the predicate name (\"on\")",
+                        "fluents")
     if predicate not in arity:
-        raise doc.error(f"the domain has no predicate {predicate!r} (predicates: {', '.join(sorted(arity))})", *keys)
+        raise doc.error(f"the domain has no predicate {predicate!r} (predicates: {', '.join(sorted(arity))})",
+                        *keys)
+    if isinstance(entry, dict):
+        known_keys(doc, entry, FLUENT_KEYS, *keys)
+    elif entry is not None and not isinstance(entry, str):
+        raise doc.error(f"expected a meaning ({', '.join(MEANINGS)}) or {{meaning, args}}, "
+                        f"got {shown(entry)}", *keys)
     meaning = entry if isinstance(entry, str) else (entry or {}).get("meaning")
     _one_of(doc, meaning, tuple(MEANINGS), *keys)
     roles = MEANINGS[str(meaning)]
     if isinstance(entry, dict) and "args" in entry:
+        if not isinstance(entry["args"], list) or not all(isinstance(a, str) for a in entry["args"]):
+            raise doc.error(f"expected a list of roles from {list(MEANINGS[str(meaning)])}, "
+                            f"got {shown(entry['args'])}", *keys, "args")
         roles = tuple(entry["args"])
     elif arity[predicate] == len(roles) - 1 and roles[0] == "robot":
         roles = roles[1:]  # one robot: holding(b), handempty()
@@ -109,5 +127,5 @@ def _fluent(doc: YamlDoc, predicate: str, entry: Any, arity: dict[str, int]) -> 
 
 
 def _one_of(doc: YamlDoc, value: Any, valid: tuple[str, ...], *keys: str) -> None:
-    if value not in valid:
-        raise doc.error(f"{value!r} is not one of {', '.join(valid)}", *keys)
+    if not isinstance(value, str) or value not in valid:
+        raise doc.error(f"{shown(value)} is not one of {', '.join(valid)}", *keys)
