@@ -31,7 +31,10 @@ _EXPORTS = {
     "Event": "lgp.search.events",
 }
 
-__all__ = sorted([*_EXPORTS, "InputError", "LgpError", "OptionError"])
+#: the names of _EXPORTS and the errors, written out so that linters and type checkers see them
+#: (tests/test_public_names.py keeps the two lists equal)
+__all__ = ["STATUSES", "Event", "InputError", "LgpError", "OptionError", "Problem", "RefineOptions", "Result",
+           "Skeleton", "Solution", "SolveOptions", "load", "read_result", "read_skeleton", "refine", "solve"]
 
 if TYPE_CHECKING:  # for type checkers and IDEs; at run time the names load on first use
     from lgp.io.result_read import read_result

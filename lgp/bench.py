@@ -13,15 +13,20 @@ import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from tqdm import tqdm
+
+if TYPE_CHECKING:  # lgp itself is imported in the worker, so that its import time is measured
+    from lgp.solver import Result
 
 COLUMNS = ("first_s", "best_s", "total_s", "keyframes_s", "path_s", "certificate_s", "key_iter", "path_iter",
            "cost", "skeletons", "keyframe_programs", "pruned")
 
 
-def bench_problem(path: str, repeat: int, seed: int, top_k: int, budget: float, seeds: int = 1) -> dict[str, Any]:
+def bench_problem(
+    path: str, repeat: int, seed: int, top_k: int, budget: float, seeds: int = 1
+) -> dict[str, Any]:
     """Medians over the certified ones of `repeat` solves by search for each of `seeds` seeds
     from `seed` (after one warm-up solve), how many runs were certified, the first failure's
     reason, and the peak memory."""
@@ -33,7 +38,8 @@ def bench_problem(path: str, repeat: int, seed: int, top_k: int, budget: float, 
     t0 = time.perf_counter()
     lgp.load(path)
     reload_s = time.perf_counter() - t0
-    lgp.solve(problem, lgp.SolveOptions(seed=seed, top_k=top_k, budget_s=budget))  # warm caches: robots, imports
+    # warm caches: robots, imports
+    lgp.solve(problem, lgp.SolveOptions(seed=seed, top_k=top_k, budget_s=budget))
     rows, failures, runs = [], [], 0
     for s in range(seed, seed + seeds):
         options = lgp.SolveOptions(seed=s, top_k=top_k, budget_s=budget)
@@ -46,29 +52,34 @@ def bench_problem(path: str, repeat: int, seed: int, top_k: int, budget: float, 
             else:
                 rows.append(_row(result, total))
     peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
-    out = {"problem": problem.name, "status": "solved" if rows else "failed", "solved": len(rows), "runs": runs,
-           "peak_mb": peak_mb, "reason": failures[0] if failures else "", "load_s": load_s, "reload_s": reload_s}
+    out = {"problem": problem.name, "status": "solved" if rows else "failed", "solved": len(rows),
+           "runs": runs, "peak_mb": peak_mb, "reason": failures[0] if failures else "", "load_s": load_s,
+           "reload_s": reload_s}
     return out | ({k: statistics.median(r[k] for r in rows) for k in COLUMNS} if rows else {})
 
 
-def _row(result, total: float) -> dict[str, float]:  # type: ignore[no-untyped-def]
+def _row(result: Result, total: float) -> dict[str, float]:
     best, s = result.best, result.search
+    assert best is not None  # rows are made of certified runs only
     return {"first_s": s["first_s"], "best_s": s["best_s"], "total_s": total,
             "keyframes_s": best.times["keyframes_s"], "path_s": best.times["path_s"],
-            "certificate_s": best.times.get("certificate_s", 0.0), "key_iter": best.stages["keyframes"].iterations,
-            "path_iter": best.stages["path"].iterations, "cost": best.cost, "skeletons": s["skeletons"],
-            "keyframe_programs": s["keyframe_programs"], "pruned": s["pruned"]}
+            "certificate_s": best.times.get("certificate_s", 0.0),
+            "key_iter": best.stages["keyframes"].iterations, "path_iter": best.stages["path"].iterations,
+            "cost": best.cost, "skeletons": s["skeletons"], "keyframe_programs": s["keyframe_programs"],
+            "pruned": s["pruned"]}
 
 
 def run_bench(problems: list[str], repeat: int, seed: int, top_k: int = 1, budget: float = 60.0,
               seeds: int = 1) -> int:
     runs = f"{repeat}" if seeds == 1 else f"{repeat} x seeds {seed}..{seed + seeds - 1}"
-    print(f"{'problem':<20} {'solved':>6} {'first':>7} {'best':>7} {'keyframes':>9} {'path':>7} {'key+path':>8} "
-          f"{'iters':>8} {'cost':>7} {'certify':>7} {'tried':>5} {'kf-progs':>8} {'pruned':>6} {'peak MB':>7}"
-          f" {'load':>5} {'reload':>6}   (median over the certified runs of {runs}; times in ms; top-k {top_k};"
-          " load: lgp.load in a fresh process, imports included; reload: again)", flush=True)
+    print(f"{'problem':<20} {'solved':>6} {'first':>7} {'best':>7} {'keyframes':>9} {'path':>7} "
+          f"{'key+path':>8} {'iters':>8} {'cost':>7} {'certify':>7} {'tried':>5} {'kf-progs':>8} "
+          f"{'pruned':>6} {'peak MB':>7} {'load':>5} {'reload':>6}   (median over the certified runs of "
+          f"{runs}; times in ms; top-k {top_k}; load: lgp.load in a fresh process, imports included; "
+          "reload: again)", flush=True)
     context = multiprocessing.get_context("spawn")
-    with tqdm(total=len(problems), unit="problem", file=sys.stderr, leave=False, disable=not sys.stderr.isatty()) as bar:
+    quiet = not sys.stderr.isatty()
+    with tqdm(total=len(problems), unit="problem", file=sys.stderr, leave=False, disable=quiet) as bar:
         for path in problems:
             bar.set_postfix_str(Path(path).name)
             with ProcessPoolExecutor(max_workers=1, mp_context=context) as pool:
@@ -86,7 +97,10 @@ def _line(r: dict[str, Any]) -> str:
     if r["status"] != "solved":
         return f"{r['problem']:<20} {rate:>6} none certified{load}{failed}"
     ms = {k: float(r[k]) * 1e3 for k in ("first_s", "best_s", "keyframes_s", "path_s", "certificate_s")}
-    return (f"{r['problem']:<20} {rate:>6} {ms['first_s']:>7.0f} {ms['best_s']:>7.0f} {ms['keyframes_s']:>9.0f} "
-            f"{ms['path_s']:>7.0f} {ms['keyframes_s'] + ms['path_s']:>8.0f} {int(r['key_iter']):>3}/{int(r['path_iter']):<4} "
+    iters = f"{int(r['key_iter']):>3}/{int(r['path_iter']):<4}"
+    key_path = ms["keyframes_s"] + ms["path_s"]
+    return (f"{r['problem']:<20} {rate:>6} {ms['first_s']:>7.0f} {ms['best_s']:>7.0f} "
+            f"{ms['keyframes_s']:>9.0f} {ms['path_s']:>7.0f} {key_path:>8.0f} {iters} "
             f"{float(r['cost']):>7.4f} {ms['certificate_s']:>7.0f} {int(r['skeletons']):>5} "
-            f"{int(r['keyframe_programs']):>8} {int(r['pruned']):>6} {float(r['peak_mb']):>7.0f}{load}{failed}")
+            f"{int(r['keyframe_programs']):>8} {int(r['pruned']):>6} {float(r['peak_mb']):>7.0f}"
+            f"{load}{failed}")

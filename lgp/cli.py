@@ -1,5 +1,5 @@
-"""`lgp solve`, `lgp verify`, `lgp batch`, `lgp bench`. Exit codes: 0 solved (verify: certified),
-1 no solution (verify: not certified), 2 bad input."""
+"""`lgp solve`, `lgp verify`, `lgp show`, `lgp batch`, `lgp bench`. Exit codes: 0 solved (verify:
+certified), 1 no solution (verify: not certified), 2 bad input."""
 
 from __future__ import annotations
 
@@ -16,7 +16,8 @@ from lgp.errors import LgpError
 DEFAULT_PROBLEM = Path(__file__).resolve().parent.parent / "models" / "seed_lab"
 
 
-EXIT_CODES = "exit codes: 0 solved (verify: certified), 1 no solution within the limits (the reason names the limit), 2 bad input"
+EXIT_CODES = ("exit codes: 0 solved (verify: certified), 1 no solution within the limits (the reason names "
+              "the limit), 2 bad input")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -47,10 +48,13 @@ def _parser() -> argparse.ArgumentParser:
     s = sub.add_parser("solve", help="solve one problem (default: the bundled seed lab)")
     s.add_argument("problem", nargs="?", default=None, help="problem folder or problem.pddl")
     s.add_argument("--budget", type=float, default=60.0, help="wall-time budget [s]")
-    s.add_argument("--top-k", type=int, default=1, help="certified skeletons to find and rank by cost (failed ones listed too)")
+    s.add_argument("--top-k", type=int, default=1,
+                   help="certified skeletons to find and rank by cost (failed ones listed too)")
     s.add_argument("--skeleton", help="solve this skeleton file instead of searching")
-    s.add_argument("--json", help="write the result JSON here (- : to standard output, instead of the report)")
-    s.add_argument("--html", help="write a self-contained meshcat animation here")
+    s.add_argument("--json",
+                   help="write the result JSON here (- : to standard output, instead of the report)")
+    s.add_argument("--html", help="write a self-contained meshcat animation here (unsolved: best attempt)")
+    s.add_argument("--show", action="store_true", help="then show it in a live meshcat viewer until Ctrl-C")
     s.add_argument("--seed", type=int, default=0, help="seed of the warm-start noise (≥ 0)")
     s.add_argument("--save-skeleton", help="write the skeleton found to this skeleton file")
     s.add_argument("--max-length", type=int, help="longest skeleton searched (default: shortest plan + 4)")
@@ -60,18 +64,25 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--max-states", type=int, default=200_000,
                    help="cap on the states of the symbolic search (bounds its memory)")
     s.add_argument("-v", "--verbose", action="store_true",
-                   help="one line per search event on standard error (on a terminal, a live status line without it)")
+                   help="one line per search event on standard error "
+                        "(on a terminal, a live status line without it)")
     s.add_argument("--ipopt-log", action="store_true", help="show IPOPT's own output of every program solved")
     s.add_argument("--prefix-bounds", choices=("on-failure", "every-node"), default="on-failure",
                    help="solve prefix keyframe programs when a skeleton fails (default) or at every node")
-    v = sub.add_parser("verify", help="re-certify a result JSON, whoever wrote it (exit 0 certified, 1 not, 2 bad input)")
+    v = sub.add_parser("verify", help="re-certify a result JSON, whoever wrote it "
+                                      "(exit 0 certified, 1 not, 2 bad input)")
     v.add_argument("problem", help="problem folder or problem.pddl the result solves")
     v.add_argument("result", help="result JSON (lgp solve --json)")
+    w = sub.add_parser("show", help="show a result JSON in a live meshcat viewer until Ctrl-C")
+    w.add_argument("result", help="result JSON (lgp solve --json; it names its robots' files)")
+    w.add_argument("--open", action="store_true", help="also open the viewer in a web browser")
+    w.add_argument("--speed", type=float, default=1.0, help="playback speed (1: the trajectory's own times)")
     b = sub.add_parser("batch", help="solve many problems, one JSON line each")
     b.add_argument("problems", nargs="+", help="problem folders, or folders searched for them (e.g. models)")
     b.add_argument("--jobs", type=int, default=1, help="problems solved in parallel")
     b.add_argument("--out", default="results.jsonl",
-                   help="JSON lines file (appended, locked while the batch runs; answered problems are skipped)")
+                   help="JSON lines file (appended, locked while the batch runs; "
+                        "answered problems are skipped)")
     b.add_argument("--budget", type=float, default=60.0, help="wall-time budget per problem [s]")
     b.add_argument("--seed", type=int, default=0)
     b.add_argument("--seeds", type=int, default=1, help="seeds from --seed: one task per problem and seed")
@@ -86,7 +97,8 @@ def _parser() -> argparse.ArgumentParser:
     m.add_argument("--repeat", type=int, default=5)
     m.add_argument("--seed", type=int, default=0)
     m.add_argument("--seeds", type=int, default=1,
-                   help="seeds from --seed, each solved --repeat times (IPOPT's iterations vary with the warm-start noise)")
+                   help="seeds from --seed, each solved --repeat times "
+                        "(IPOPT's iterations vary with the warm-start noise)")
     m.add_argument("--top-k", type=int, default=1, help="certified skeletons each search finds")
     m.add_argument("--budget", type=float, default=60.0, help="wall-time budget per solve [s]")
     return ap
@@ -99,6 +111,11 @@ def main(argv: list[str] | None = None) -> int:
             return _solve(args)
         if args.command == "verify":
             return _verify(args)
+        if args.command == "show":
+            from lgp.viz.live import serve, show_file
+
+            serve(show_file(args.result, args.open, args.speed))
+            return 0
         if args.command == "batch":
             from lgp.batch import run_batch
 
@@ -132,9 +149,10 @@ def _solve(args: argparse.Namespace) -> int:
     from lgp.report import print_result
 
     nlp = NlpOptions(print_level=5) if args.ipopt_log else NlpOptions()
-    options = lgp.SolveOptions(budget_s=args.budget, top_k=args.top_k, seed=args.seed, max_length=args.max_length,
-                               max_open=args.max_open, prefix_bounds=args.prefix_bounds,
-                               max_memory_gb=args.max_memory, max_states=args.max_states, nlp=nlp)
+    options = lgp.SolveOptions(budget_s=args.budget, top_k=args.top_k, seed=args.seed,
+                               max_length=args.max_length, max_open=args.max_open,
+                               prefix_bounds=args.prefix_bounds, max_memory_gb=args.max_memory,
+                               max_states=args.max_states, nlp=nlp)
     for out in (args.json, args.html, args.save_skeleton):
         _check_writable(out)
     problem = lgp.load(args.problem or DEFAULT_PROBLEM)
@@ -167,10 +185,12 @@ def _verify(args: argparse.Namespace) -> int:
     skeleton = result_skeleton(problem, data, args.result)
     traj = result_trajectory(problem, skeleton, data, args.result)
     switches, _ = problem.modes(skeleton)
-    cert = certify(problem.world, problem.refinement, traj, list(skeleton.states), switches, problem.tolerances)
+    cert = certify(problem.world, problem.refinement, traj, list(skeleton.states), switches,
+                   problem.tolerances)
     for c in cert.failures() + [c for c in cert.checks if c.ok]:
         print(f"{'ok  ' if c.ok else 'FAIL'} {c.name}: {c.detail}")
-    print("certified" if cert.ok else f"not certified: {cert.failures()[0].name}: {cert.failures()[0].detail}")
+    first = cert.failures()[0] if not cert.ok else None
+    print("certified" if first is None else f"not certified: {first.name}: {first.detail}")
     return 0 if cert.ok else 1
 
 
@@ -198,15 +218,22 @@ def _write_outputs(args: argparse.Namespace, problem, result, options) -> None: 
         sys.stdout.write(json.dumps(data, indent=1) + "\n")
     elif args.json:
         write_result(args.json, data)
-    if args.html and result.best is not None:
-        from lgp.viz import write_html
+    if args.html:
+        from lgp.viz.outcome import html_outcome
 
-        write_html(data, args.html)
-        print(f"animation {args.html}")
+        report = sys.stderr if args.json == "-" else sys.stdout
+        print(html_outcome(problem, result, args.html, data), file=report)
     if args.save_skeleton and result.best is not None:
         from lgp.problem.skeleton_file import write_skeleton
 
         write_skeleton(args.save_skeleton, result.best.skeleton, problem.name)
+    if getattr(args, "show", False):
+        from lgp.viz.live import serve
+        from lgp.viz.outcome import live_outcome
+
+        vis = live_outcome(problem, result, data)
+        if vis is not None:
+            serve(vis)
 
 
 if __name__ == "__main__":

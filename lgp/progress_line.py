@@ -23,7 +23,8 @@ class StatusLine:
             return
         best = "-" if math.isnan(e.best_cost) else f"{e.best_cost:.4g}"
         stage = e.kind if not e.skeleton else f"{e.kind} of {e.skeleton}"
-        text = f"lgp: {e.elapsed_s:5.1f}/{self.budget_s:g} s, {e.tried} skeletons tried, best cost {best}, {stage}"
+        text = f"lgp: {e.elapsed_s:5.1f}/{self.budget_s:g} s, {e.tried} skeletons tried, best cost {best}, " \
+            f"{stage}"
         width = max(20, shutil.get_terminal_size((100, 20)).columns - 1)
         text = text[:width]
         self.stream.write("\r" + text + " " * max(0, self.shown - len(text)))

@@ -37,9 +37,10 @@ def print_result(problem: Problem, result: Result, file: TextIO | None = None) -
     say("times     " + ", ".join(f"{k.removesuffix('_s')} {v * 1e3:.0f} ms" for k, v in times.items()))
     if result.search:
         say("search    " + _search_line(result.search))
-    for i, c in enumerate(result.candidates[:6]):
-        cost = f" cost {c.cost:.4g}" if c.status == "solved" else ""
-        say(f"  candidate {i}: {c.status}{cost} {c.skeleton}" + (f" — {c.reason}" if c.reason else ""))
+    for i, cand in enumerate(result.candidates[:6]):
+        cost = f" cost {cand.cost:.4g}" if cand.status == "solved" else ""
+        why = f" — {cand.reason}" if cand.reason else ""
+        say(f"  candidate {i}: {cand.status}{cost} {cand.skeleton}{why}")
 
 
 def _cost(cost: float) -> str:
@@ -50,7 +51,9 @@ def _search_line(s: dict[str, Any]) -> str:
     first = "-" if s["first_s"] is None else f"{s['first_s']:.2f} s"
     best = "-" if s["best_s"] is None else f"{s['best_s']:.2f} s"
     cap = f", open-node cap hit: {s['dropped']} dropped" if s["dropped"] else ""
-    return (f"{s['symbolic_states']} symbolic states, {s['skeletons']} skeletons tried ({s['keyframe_programs']} "
-            f"keyframe programs, {s['paths']} paths), {s['pruned']} infeasible prefixes pruned ({s['skipped']} open "
-            f"nodes skipped), {s['expanded']} nodes expanded, open peak {s['open_peak']}{cap}, lengths ≤ "
-            f"{s['max_length']}; first solution {first}, best {best}" + (", tree exhausted" if s["exhausted"] else ""))
+    exhausted = ", tree exhausted" if s["exhausted"] else ""
+    return (f"{s['symbolic_states']} symbolic states, {s['skeletons']} skeletons tried "
+            f"({s['keyframe_programs']} keyframe programs, {s['paths']} paths), {s['pruned']} infeasible "
+            f"prefixes pruned ({s['skipped']} open nodes skipped), {s['expanded']} nodes expanded, open peak "
+            f"{s['open_peak']}{cap}, lengths ≤ {s['max_length']}; first solution {first}, best {best}"
+            + exhausted)

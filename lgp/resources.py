@@ -89,5 +89,7 @@ def reserve(where: str, seconds: float) -> None:
     cannot be interrupted (one CasADi construction) and takes about that long is not started
     when it could not end in time."""
     limits = _ACTIVE.get()
-    if limits is not None and limits.deadline is not None and time.perf_counter() + seconds >= limits.deadline:
+    if limits is None or limits.deadline is None:
+        return
+    if time.perf_counter() + seconds >= limits.deadline:
         raise LimitHit("budget", where)

@@ -31,7 +31,8 @@ from lgp.search.anytime import SearchOutcome, tree_search
 from lgp.search.events import Event, Progress, quiet
 from lgp.search.options import SolveOptions
 
-__all__ = ["STATUSES", "Event", "Result", "Solution", "as_skeleton", "SolveOptions", "check_start", "decode", "floating_goal", "refine", "solve"]
+__all__ = ["STATUSES", "Event", "Result", "Solution", "SolveOptions", "as_skeleton", "check_start", "decode",
+           "floating_goal", "refine", "solve"]
 
 
 #: the statuses of a Result
@@ -58,13 +59,15 @@ class Result:
 
     def __repr__(self) -> str:
         best = "" if self.best is None else f", best={self.best!r}"
-        why = f", reason={self.reason[:80] + ('…' if len(self.reason) > 80 else '')!r}" if self.reason else ""
-        return (f"Result({self.problem!r}, status={self.status!r}{why}{best}, candidates={len(self.candidates)}, "
-                f"total_s={self.times.get('total_s', math.nan):.3f})")
+        short = self.reason[:80] + ("…" if len(self.reason) > 80 else "")
+        why = f", reason={short!r}" if self.reason else ""
+        return (f"Result({self.problem!r}, status={self.status!r}{why}{best}, "
+                f"candidates={len(self.candidates)}, total_s={self.times.get('total_s', math.nan):.3f})")
 
 
 def solve(problem: Problem | str | Path, options: SolveOptions | None = None,
-          skeleton: Skeleton | Sequence[str] | str | Path | None = None, progress: Progress = quiet) -> Result:
+          skeleton: Skeleton | Sequence[str] | str | Path | None = None,
+          progress: Progress = quiet) -> Result:
     """The tree search (or the one skeleton given) until top_k skeletons are certified, the
     tree is exhausted or a limit (budget, memory, length) ends it. `problem`: a Problem or its
     folder; `skeleton`: a Skeleton, action texts (["pick(r,box,table)", ...]) or a skeleton
@@ -106,7 +109,9 @@ def _solve(problem: Problem, options: SolveOptions, skeleton: Skeleton | None, t
     return _result(problem, out, time.perf_counter() - t0, options, searched=skeleton is None)
 
 
-def _result(problem: Problem, out: SearchOutcome, total: float, options: SolveOptions, searched: bool) -> Result:
+def _result(
+    problem: Problem, out: SearchOutcome, total: float, options: SolveOptions, searched: bool
+) -> Result:
     ranked = out.solved[: options.top_k] + out.failed[: options.top_k]
     search = out.stats.as_dict() if searched else {}
     times = {"total_s": total}
@@ -120,20 +125,21 @@ def verdict(out: SearchOutcome, options: SolveOptions, searched: bool = True) ->
     """The status and reason of a search that certified nothing: which limit ended it, and its value."""
     tried = _tried(out)
     stats = out.stats
+    symbolic = f"in the symbolic search after {stats.symbolic_states} states"
+    after = f"after {len(out.failed)} skeleton(s); " + tried
     if out.limit == "budget":
-        where = f"in the symbolic search after {stats.symbolic_states} states" if out.where == "symbolic" else \
-            (f"after {len(out.failed)} skeleton(s); " + tried if out.failed else "before any skeleton was refined")
+        where = symbolic if out.where == "symbolic" else \
+            (after if out.failed else "before any skeleton was refined")
         return "budget", f"budget of {options.budget_s:g} s spent {where}"
     if out.limit == "memory":
-        where = f"in the symbolic search after {stats.symbolic_states} states" if out.where == "symbolic" else \
-            (f"after {len(out.failed)} skeleton(s); " + tried if out.failed else "in program construction")
+        where = symbolic if out.where == "symbolic" else (after if out.failed else "in program construction")
         return "capped", f"memory cap of {options.max_memory_gb:g} GB (max_memory_gb) reached {where}"
     if out.limit == "states":
         return "capped", (f"symbolic state graph capped at {options.max_states} states (max_states) before a "
                           "goal state was reached: goal reachability undecided")
     if out.limit == "open":
-        return "capped", (f"open list capped at {options.max_open} nodes (max_open): {stats.dropped} nodes dropped "
-                          "unsearched; " + (tried or "no skeleton was refined"))
+        return "capped", (f"open list capped at {options.max_open} nodes (max_open): {stats.dropped} nodes "
+                          "dropped unsearched; " + (tried or "no skeleton was refined"))
     if out.limit == "unreachable":
         return "unreachable", "the goal is symbolically unreachable from the initial state"
     if out.limit == "length" or not searched:
@@ -149,9 +155,10 @@ def _length_verdict(out: SearchOutcome, options: SolveOptions, tried: str, searc
     limit = f"--max-length {L}" if options.max_length is not None else \
         f"the shortest plan's {d0} + extra_length {options.extra_length}"
     if d0 is None:
-        return "length-limit", f"no plan of at most {L} actions ({limit}) reaches the goal; longer ones were not searched"
-    return "length-limit", (f"every skeleton of at most {L} actions ({limit}) failed ({len(out.failed)} tried); "
-                            f"longer ones were not searched; " + tried)
+        return "length-limit", (f"no plan of at most {L} actions ({limit}) reaches the goal; "
+                                "longer ones were not searched")
+    return "length-limit", (f"every skeleton of at most {L} actions ({limit}) failed "
+                            f"({len(out.failed)} tried); longer ones were not searched; " + tried)
 
 
 def _tried(out: SearchOutcome) -> str:

@@ -41,8 +41,8 @@ def run_cluster(tasks: list[Task], address: str, budget: float, crash: str | Non
         workers = len(client.scheduler_info(n_workers=-1).get("workers", {}))
         note(f"Dask scheduler {address}: {workers} workers")
         futures = {client.submit(solve_one, path, budget, seed, crash, pure=False,
-                                 key=f"lgp-{problem_name(path)}-seed{seed}-{uuid.uuid4().hex[:8]}"): (path, seed)
-                   for path, seed in tasks}
+                                 key=f"lgp-{problem_name(path)}-seed{seed}-{uuid.uuid4().hex[:8]}"):
+                   (path, seed) for path, seed in tasks}
         for future in as_completed(futures, loop=client.loop):
             yield _record(future, futures[future])
 
@@ -53,7 +53,8 @@ def _record(future: Any, task: Task) -> dict[str, Any]:
 
     path, seed = task
     try:
-        return future.result()
+        record: dict[str, Any] = future.result()
+        return record
     except KilledWorker as e:
         return error_record(path, seed, f"its Dask workers died running it (KilledWorker: {e})")
     except Exception as e:  # noqa: BLE001 — solve_one raises nothing: this is the cluster failing

@@ -65,7 +65,8 @@ def _file(p: Path) -> tuple[list[Path], list[tuple[str, str]]]:
 
 
 def _folder(p: Path, visiting: set[Path]) -> tuple[list[Path], list[tuple[str, str]]]:
-    """Problems in and below folder p; a subtree with no problem.pddl anywhere is one skip line, at its top."""
+    """Problems in and below folder p; a subtree with no problem.pddl anywhere is one skip line, at
+    its top."""
     real = p.resolve()
     if real in visiting:  # a symlink loop
         return [], [(str(p), "a link back to a folder above it")]

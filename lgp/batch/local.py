@@ -25,7 +25,7 @@ from collections import Counter, deque
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from multiprocessing.connection import Connection, wait
-from typing import Any
+from typing import Any, Literal
 
 from lgp.batch.worker import PRELOAD, error_record, problem_name, solve_one
 
@@ -106,13 +106,14 @@ def _wait_any(running: list[_Running]) -> None:
 
 
 def _outcome(worker: _Running, deaths: Counter[Task], queue: deque[Task],
-             note: Callable[[str], None]) -> dict[str, Any] | None | bool:
+             note: Callable[[str], None]) -> dict[str, Any] | None | Literal[False]:
     """What became of a worker: its record, None (it died and its task is queued again), or
     False (still working)."""
     path, seed = worker.task
     if worker.result.poll():
         try:
-            return worker.result.recv()
+            record: dict[str, Any] = worker.result.recv()
+            return record
         except (EOFError, OSError):  # died before or while sending
             pass
     elif worker.process.is_alive():

@@ -136,8 +136,8 @@ class ResultsFile:
             size = os.fstat(self.fd).st_size
             os.ftruncate(self.fd, found.intact_bytes)
             os.fsync(self.fd)
-            notes.append(f"{self.path}: repaired a torn last line ({found.torn}): cut {size - found.intact_bytes} "
-                         "bytes; its problem counts as unanswered")
+            notes.append(f"{self.path}: repaired a torn last line ({found.torn}): "
+                         f"cut {size - found.intact_bytes} bytes; its problem counts as unanswered")
         return found.records, notes
 
     def append(self, record: dict[str, Any]) -> None:

@@ -86,8 +86,10 @@ def _summary(statuses: Counter[str], kept: dict[Key, dict[str, Any]], out: str, 
         print(f"not solved in this run: {others}")
     earlier = Counter(r["status"] for r in kept.values() if r["status"] != "solved")
     if earlier:
-        hint = "" if retry_failed or not (earlier.keys() & set(RETRIED)) else "; --retry-failed solves error and budget again"
-        print("not solved in earlier records: " + ", ".join(f"{v} {k}" for k, v in sorted(earlier.items())) + hint)
+        retryable = not retry_failed and earlier.keys() & set(RETRIED)
+        hint = "; --retry-failed solves error and budget again" if retryable else ""
+        counts = ", ".join(f"{v} {k}" for k, v in sorted(earlier.items()))
+        print("not solved in earlier records: " + counts + hint)
 
 
 def _count(records: dict[Key, dict[str, Any]], status: str) -> int:

@@ -58,7 +58,7 @@ def _robot(problem: Problem, spec: RobotSpec) -> dict[str, Any]:
     names = robot.joint_names()
     q_slice = problem.world.q_slices[spec.name]
     urdf, srdf = _model_files(spec)
-    hand = [robot.model.frames[robot.geometry.geometryObjects[i].parentFrame].name  # type: ignore[attr-defined]
+    hand = [robot.model.frames[robot.geometry.geometryObjects[i].parentFrame].name
             for i in robot.gripper_geoms]
     return {"model": spec.urdf or spec.model, "base": _xyzquat(spec.base), "gripper": spec.gripper,
             "joints": names, "urdf": urdf, "srdf": srdf,
@@ -135,8 +135,9 @@ def _supports(problem: Problem) -> dict[str, Any]:
 def _tolerances(problem: Problem) -> dict[str, Any]:
     """The problem's tolerances [m] (its `tolerances` dataclass where it has one)."""
     tol = getattr(problem, "tolerances", None)
-    if tol is not None and dataclasses.is_dataclass(tol):
-        return json_safe(dataclasses.asdict(tol))
+    if dataclasses.is_dataclass(tol) and not isinstance(tol, type):
+        values: dict[str, Any] = json_safe(dataclasses.asdict(tol))
+        return values
     return {"contact": DEFAULT_CONTACT, "margin": problem.scene.options.margin}
 
 

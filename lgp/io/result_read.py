@@ -37,7 +37,8 @@ def result_skeleton(problem: Problem, data: dict[str, Any], path: str) -> Skelet
     """The skeleton of a result, checked against the problem's task."""
     steps = data.get("skeleton")
     if not isinstance(steps, list) or not all(isinstance(s, list) and s for s in steps):
-        raise InputError(path, "'skeleton' must be a list of [action, arg, ...] (a result without a solution?)")
+        raise InputError(path, "'skeleton' must be a list of [action, arg, ...] "
+                               "(a result without a solution?)")
     try:
         actions = [problem.task.action([str(x) for x in s]) for s in steps]
     except KeyError as e:

@@ -14,7 +14,8 @@ For robot r, at that point i, with (R, p) the gripper pose and Δ = R_kᵀ (p_i 
     Δ_x = Δ_y = 0 [m],   −Δ_z ∈ [min(MIN_DISTANCE, d), d] [m],
     |½ vee(R_kᵀ R_i − R_iᵀ R_k)| ≤ ANGLE [rad] per axis
 
-(a range, not d itself: under a low ceiling the hand backs off as far as there is room). Rows no joint can change (a planar robot's z) are dropped.
+(a range, not d itself: under a low ceiling the hand backs off as far as there is room). Rows no
+joint can change (a planar robot's z) are dropped.
 At a handover the other hand holds still meanwhile (`distance` None: q_i = q_k for that
 robot): the giver while the receiver comes in, the receiver while the giver backs off, so
 the object never moves between fingers that are opening or closing around it.
@@ -85,7 +86,9 @@ def approaches(layout: Layout, modes: list[Mode], switches: list[Switch | None],
     return out
 
 
-def approach_rows(a: Approach, column_at: Any, joints_at: Any) -> list[tuple[str, Any, np.ndarray, np.ndarray]]:
+def approach_rows(
+    a: Approach, column_at: Any, joints_at: Any
+) -> list[tuple[str, Any, np.ndarray, np.ndarray]]:
     """The rows of one approach; `column_at(robot, point)` is the gripper's pose column there,
     `joints_at(robot, point)` the robot's joint values."""
     if a.distance is None:
@@ -100,4 +103,5 @@ def approach_rows(a: Approach, column_at: Any, joints_at: Any) -> list[tuple[str
     return [(f"{a.name}.axis", delta[:2], np.zeros(2), np.zeros(2)),
             (f"{a.name}.back", delta[2], np.array([min(MIN_DISTANCE, a.distance)]), np.array([a.distance])),
             (f"{a.name}.turn", vee, np.full(3, -ANGLE), np.full(3, ANGLE)),
-            (f"{a.name}.joints", dq, np.full(dq.shape[0], -MAX_JOINT_STEP), np.full(dq.shape[0], MAX_JOINT_STEP))]
+            (f"{a.name}.joints", dq, np.full(dq.shape[0], -MAX_JOINT_STEP),
+             np.full(dq.shape[0], MAX_JOINT_STEP))]

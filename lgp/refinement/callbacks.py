@@ -6,20 +6,22 @@ Python callbacks: keep these objects alive while any casadi expression uses them
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any
 
 import casadi as ca
 import numpy as np
 
 
-def _vector(buffer: object, size: int) -> np.ndarray:
-    return np.frombuffer(buffer, dtype=np.float64, count=size)  # type: ignore[call-overload]
+def _vector(buffer: memoryview, size: int) -> np.ndarray:
+    vector: np.ndarray = np.frombuffer(buffer, dtype=np.float64, count=size)
+    return vector
 
 
 class _Buffered(ca.Callback):
     """Dense vector inputs of `sizes`, one output; evaluated copy-free on casadi's buffers."""
 
-    def __init__(self, name: str, sizes: tuple[int, ...], opts: dict | None = None) -> None:
+    def __init__(self, name: str, sizes: tuple[int, ...], opts: Mapping[str, Any] | None = None) -> None:
         ca.Callback.__init__(self)
         self.sizes = sizes
         self.construct(name, dict(opts or {}))
@@ -36,8 +38,9 @@ class _Buffered(ca.Callback):
     def has_eval_buffer(self) -> bool:
         return True
 
-    def eval_buffer(self, arg: tuple, res: tuple) -> int:
-        np.frombuffer(res[0], dtype=np.float64)[:] = self.compute(*[_vector(a, n) for a, n in zip(arg, self.sizes)])
+    def eval_buffer(self, arg: tuple[memoryview, ...], res: tuple[memoryview, ...]) -> int:
+        inputs = [_vector(a, n) for a, n in zip(arg, self.sizes)]
+        np.frombuffer(res[0], dtype=np.float64)[:] = self.compute(*inputs)
         return 0
 
     def compute(self, *args: np.ndarray) -> np.ndarray:
@@ -45,12 +48,16 @@ class _Buffered(ca.Callback):
 
 
 class VectorFunction(_Buffered):
-    """``x (n) -> value(x) (m)`` with the Jacobian ``jacobian(x)``: the nonzeros of an m × n
-    matrix of pattern ``sparsity()`` (asked for once, when casadi first needs it)."""
+    """``x (n) -> value(x) (m)`` with the Jacobian ``jacobian_nonzeros(x)``: the nonzeros of an
+    m × n matrix of pattern ``sparsity()`` (asked for once, when casadi first needs it).
+
+    Not named ``jacobian``: that is ca.Function's own method (which casadi calls), not a hook."""
 
     def __init__(self, name: str, n: int, m: int, value: Callable[[np.ndarray], np.ndarray],
-                 jacobian: Callable[[np.ndarray], np.ndarray], sparsity: Callable[[], ca.Sparsity]) -> None:
-        self.m, self.value, self.jacobian, self.sparsity = m, value, jacobian, sparsity
+                 jacobian_nonzeros: Callable[[np.ndarray], np.ndarray],
+                 sparsity: Callable[[], ca.Sparsity]) -> None:
+        self.m, self.value, self.sparsity = m, value, sparsity
+        self.jacobian_nonzeros = jacobian_nonzeros
         self._jacobians: list[_Jacobian] = []  # casadi does not own Python callbacks
         super().__init__(name, (n,))
 
@@ -69,7 +76,8 @@ class VectorFunction(_Buffered):
     def has_jacobian(self) -> bool:
         return True
 
-    def get_jacobian(self, name: str, inames: list, onames: list, opts: dict) -> ca.Function:
+    def get_jacobian(self, name: str, inames: Sequence[str], onames: Sequence[str],
+                     opts: Mapping[str, Any]) -> ca.Function:
         jacobian = _Jacobian(name, self, inames, onames, opts)
         self._jacobians.append(jacobian)
         return jacobian
@@ -78,7 +86,8 @@ class VectorFunction(_Buffered):
 class _Jacobian(_Buffered):
     """``(x, y) -> ∂y/∂x`` of a VectorFunction."""
 
-    def __init__(self, name: str, parent: VectorFunction, inames: list, onames: list, opts: dict) -> None:
+    def __init__(self, name: str, parent: VectorFunction, inames: Sequence[str], onames: Sequence[str],
+                 opts: Mapping[str, Any]) -> None:
         self.parent, self.names = parent, (list(inames), list(onames))
         super().__init__(name, (parent.sizes[0], parent.m), opts)
 
@@ -92,14 +101,14 @@ class _Jacobian(_Buffered):
         return self.parent.sparsity()
 
     def compute(self, *args: np.ndarray) -> np.ndarray:
-        return self.parent.jacobian(args[0])
+        return self.parent.jacobian_nonzeros(args[0])
 
 
 class MatrixFunction(_Buffered):
     """``(x, λ) -> value(x, λ)``: the nonzeros of a matrix of pattern `sparsity` (no derivatives)."""
 
-    def __init__(self, name: str, sizes: tuple[int, int], value: Callable[[np.ndarray, np.ndarray], np.ndarray],
-                 sparsity: ca.Sparsity) -> None:
+    def __init__(self, name: str, sizes: tuple[int, int],
+                 value: Callable[[np.ndarray, np.ndarray], np.ndarray], sparsity: ca.Sparsity) -> None:
         self.value, self.sparsity = value, sparsity
         super().__init__(name, sizes)
 

@@ -31,14 +31,16 @@ def hand_free(switches: list[Switch | None], modes: list[Mode], segment: int) ->
     """(robot, object) pairs of segment j whose hand is free against the object throughout it:
     it holds it, or its enclosing grasp approaches or leaves it."""
     out = {(r, b) for b, r in modes[segment].held}
-    return out | {rb for rb, kind in _switching(switches, modes, segment, True, True) if kind in ENCLOSING_GRASPS}
+    switching = _switching(switches, modes, segment, True, True)
+    return out | {rb for rb, kind in switching if kind in ENCLOSING_GRASPS}
 
 
 def hand_near(switches: list[Switch | None], modes: list[Mode], segment: int, ahead: bool,
               behind: bool) -> set[tuple[str, str]]:
     """(robot, object) pairs of segment j whose hand takes the object at keyframe j+1 (`ahead`:
     on the segment's last step) or leaves it at keyframe j (`behind`: on its first step)."""
-    return {rb for rb, kind in _switching(switches, modes, segment, ahead, behind)} - hand_free(switches, modes, segment)
+    switching = {rb for rb, _ in _switching(switches, modes, segment, ahead, behind)}
+    return switching - hand_free(switches, modes, segment)
 
 
 def adjacent_switches(switches: list[Switch | None], j: int, ahead: bool,

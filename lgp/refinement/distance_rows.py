@@ -73,7 +73,8 @@ class Offsets:
         self.depends = np.zeros(self.size, dtype=bool)
         self.depends[np.unique(rows // 12)] = True
         position = {int(c): i for i, c in enumerate(self.cols)}
-        self.cols_of = [sorted({position[int(c)] for r, c in zip(rows, cols) if r // 12 == k}) for k in range(self.size)]
+        self.cols_of = [sorted({position[int(c)] for r, c in zip(rows, cols) if r // 12 == k})
+                        for k in range(self.size)]
         self._xs = ca.SX.sym("x", x.shape[0])
         self._table = ca.densify(ca.Function("offsets", [x], [table]).expand()(self._xs))
         if self.cols.size:
@@ -81,7 +82,8 @@ class Offsets:
             jac = ca.densify(ca.jacobian(ca.vec(self._table), sub))
             self._values = NumericFunction(ca.Function("offsets", [self._xs], [self._table, jac]))
         else:
-            self._constant = np.array(ca.Function("offsets", [self._xs], [self._table])(0)).reshape(12, self.size)
+            constant = ca.Function("offsets", [self._xs], [self._table])(0)
+            self._constant = np.array(constant).reshape(12, self.size)
         self._hessian: tuple[ca.Sparsity, NumericFunction] | None = None
 
     def values(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
@@ -102,7 +104,8 @@ class Offsets:
         if self._hessian is None:
             weights = ca.SX.sym("v", 12, self.size)
             hess = ca.hessian(ca.dot(weights, self._table), self._xs[self.cols.tolist()])[0]
-            self._hessian = (hess.sparsity(), NumericFunction(ca.Function("offsets_hess", [self._xs, weights], [ca.densify(hess)])))
+            fn = ca.Function("offsets_hess", [self._xs, weights], [ca.densify(hess)])
+            self._hessian = (hess.sparsity(), NumericFunction(fn))
         return self._hessian
 
     @property
@@ -112,7 +115,8 @@ class Offsets:
     def curvature(self, x: np.ndarray, weights: np.ndarray) -> np.ndarray:
         """∇²⟨V, B(x)⟩ (len(cols), len(cols)) on the variables `cols`, V (12, K)."""
         nb = self.cols.size
-        return self._curvature_function()[1](x, weights)[0].reshape(nb, nb).T
+        hessian: np.ndarray = self._curvature_function()[1](x, weights)[0].reshape(nb, nb).T
+        return hessian
 
 
 @dataclass
@@ -145,7 +149,8 @@ class _Side:
             self.local_check[r] = np.array([used[r][placements[m].check] for m in rows], dtype=int)
         self.offset = np.array([p.offset for p in placements], dtype=int)
         self.check = np.array([p.check for p in placements], dtype=int)
-        self.moving_rows = np.flatnonzero(offsets.depends[self.offset]) if offsets.size else np.zeros(0, dtype=int)
+        self.moving_rows = np.flatnonzero(offsets.depends[self.offset]) if offsets.size else \
+            np.zeros(0, dtype=int)
         self.point = np.array([checks[p.check].index for p in placements], dtype=int)
         self.alpha = np.array([checks[p.check].alpha for p in placements])
 
@@ -220,7 +225,9 @@ class DistanceRows:
         return _State(wit.d, wit.n, joints, ras, ws, local, jac_offsets)
 
     # ---- first derivatives ------------------------------------------------------------------
-    def _side_gradients(self, state: _State, s: int, weights: np.ndarray) -> tuple[dict[str, np.ndarray], np.ndarray]:
+    def _side_gradients(
+        self, state: _State, s: int, weights: np.ndarray
+    ) -> tuple[dict[str, np.ndarray], np.ndarray]:
         """Per robot ∂(ν·w)/∂q_c (rows, nq_r) of the side's rows on it, and ∂(ν·w)/∂x_cols
         (moving rows, len(cols)) through the offsets, ν = weights (M, 3)."""
         side = self.sides[s]
@@ -229,12 +236,14 @@ class DistanceRows:
             if rows.size:
                 jv, jw = self._masked_jacobians(state, side, r)
                 nu = weights[rows]
-                out[r] = np.einsum("mkj,mk->mj", jv, nu) + np.einsum("mkj,mk->mj", jw, np.cross(state.w[s][rows], nu))
+                turn = np.cross(state.w[s][rows], nu)
+                out[r] = np.einsum("mkj,mk->mj", jv, nu) + np.einsum("mkj,mk->mj", jw, turn)
         moving = side.moving_rows
         grad_b = np.zeros((moving.size, self.offsets.cols.size))
         if moving.size:
             coef = self._offset_weights(state, s, weights, moving)
-            grad_b = np.einsum("mk,mkb->mb", coef, state.jac_offsets[side.offset[moving]])  # type: ignore[index]
+            jac_offsets = state.jac_offsets[side.offset[moving]]  # type: ignore[index]
+            grad_b = np.einsum("mk,mkb->mb", coef, jac_offsets)
         return out, grad_b
 
     def _masked_jacobians(self, state: _State, side: _Side, r: str) -> tuple[np.ndarray, np.ndarray]:
@@ -264,7 +273,8 @@ class DistanceRows:
             grads, grad_b = self._side_gradients(state, s, sign * state.n)
             for kind, r, pos, col, coef in entries[s]:
                 values.append((grads[r] if kind == "q" else grad_b)[pos, col] * coef)
-        return np.bincount(mapping, weights=np.concatenate(values) if values else np.zeros(0), minlength=sp.nnz())
+        weights = np.concatenate(values) if values else np.zeros(0)
+        return np.bincount(mapping, weights=weights, minlength=sp.nnz())
 
     def _jacobian_pattern(self) -> tuple[ca.Sparsity, np.ndarray, list]:
         """The structural nonzeros of ∂d/∂x, and per side the gather (kind, robot, row
@@ -272,7 +282,7 @@ class DistanceRows:
         rows_all, cols_all, entries = [], [], []
         nq = self.world.nq
         for side in self.sides:
-            side_entries = []
+            side_entries: list[tuple[str, str | None, np.ndarray, np.ndarray, np.ndarray]] = []
             for r, rows in side.robot_rows.items():
                 if not rows.size:
                     continue
@@ -316,7 +326,8 @@ class DistanceRows:
         state = self._state(x)
         blocks = self._curvature_blocks(x, state, np.asarray(lam, dtype=float).ravel())
         values = [blocks[key].reshape(-1)[flat] * coef for key, flat, coef in parts]
-        return np.bincount(mapping, weights=np.concatenate(values) if values else np.zeros(0), minlength=sp.nnz())
+        weights = np.concatenate(values) if values else np.zeros(0)
+        return np.bincount(mapping, weights=weights, minlength=sp.nnz())
 
     def _curvature_blocks(self, x: np.ndarray, state: _State, lam: np.ndarray) -> dict[Any, np.ndarray]:
         """Per robot: Σ over rows at each used check point of the (nq_r, nq_r) joint curvature
@@ -362,7 +373,8 @@ class DistanceRows:
             key = ("qb", r)
             if key not in blocks:
                 blocks[key] = np.zeros((len(set(groups.values())), m.shape[1], self.offsets.cols.size))
-            g = np.array([groups[(int(u), int(k))] for u, k in zip(side.local_check[r][where], side.offset[moving])])
+            g = np.array([groups[(int(u), int(k))]
+                          for u, k in zip(side.local_check[r][where], side.offset[moving])])
             _add_grouped(blocks[key], g, coupling)
 
     def _curvature_pattern(self) -> tuple[ca.Sparsity, np.ndarray, list]:
@@ -379,8 +391,8 @@ class DistanceRows:
             if not used:
                 continue
             sl, n_r = self.world.q_slices[r], self.world.robots[r].nq
-            a, b = np.meshgrid(np.arange(n_r), np.arange(n_r), indexing="ij")
-            a, b = a.ravel(), b.ravel()
+            grid = np.meshgrid(np.arange(n_r), np.arange(n_r), indexing="ij")
+            a, b = grid[0].ravel(), grid[1].ravel()
             for u, check in enumerate(self._checks[r]):
                 base = u * n_r * n_r + a * n_r + b
                 for si, ci in self._shares(check):

@@ -24,7 +24,15 @@ from lgp.refinement.layout import Layout
 from lgp.refinement.named_rows import NamedRows
 from lgp.refinement.nlp import FEASIBLE_STOPS, MEMORY_CAP, NlpResult, solve_program
 from lgp.refinement.options import RefineOptions, path_hessian
-from lgp.refinement.program import ACTIVE_WINDOW, Program, build_program, candidates, path_rows, skeleton_rows
+from lgp.refinement.program import (
+    ACTIVE_WINDOW,
+    Candidates,
+    Program,
+    build_program,
+    candidates,
+    path_rows,
+    skeleton_rows,
+)
 from lgp.resources import GB, LimitHit, Limits, active, check, checkpoint
 from lgp.verify.certificate import Certificate, certify
 
@@ -53,7 +61,8 @@ def check_start(problem: Problem) -> None:
     world = problem.world
     frames = {b.name: b.pose[None] for b in world.scene.objects}
     traj = Trajectory(np.zeros(1), world.q_start()[None], frames, [0], modes)
-    problems = start_problems(world, problem.refinement, traj, problem.task.init, switches, problem.tolerances)
+    problems = start_problems(world, problem.refinement, traj, problem.task.init, switches,
+                              problem.tolerances)
     if problems:
         raise InputError(problem.scene.path, "; ".join(problems), problem.line_of(problems[0]))
 
@@ -142,8 +151,10 @@ class KeyframeBound:
     time_s: float
     blame: int | None = None
     named: NamedRows | None = field(default=None, repr=False)  # the skeleton's, for its path
-    frames: dict[str, np.ndarray] = field(default_factory=dict, repr=False)  # objects at the keyframes (T+1, 4, 4)
-    context: frozenset[str] | None = None  # infeasible: the bodies its last action collides with, if only that
+    #: the objects at the keyframes (T+1, 4, 4)
+    frames: dict[str, np.ndarray] = field(default_factory=dict, repr=False)
+    #: infeasible: the bodies its last action collides with, if only that
+    context: frozenset[str] | None = None
 
     @property
     def feasible(self) -> bool:
@@ -164,7 +175,8 @@ class KeyframeBound:
             return "budget spent in the keyframe program"
         if r.status == MEMORY_CAP:
             return "memory cap reached in the keyframe program"
-        at = "" if self.blame is None else f" at action {self.blame + 1} ({self.skeleton.actions[self.blame]})"
+        at = "" if self.blame is None else \
+            f" at action {self.blame + 1} ({self.skeleton.actions[self.blame]})"
         return f"keyframes infeasible{at} ({r.status}); worst: {r.worst} by {r.violation:.3g}"
 
 
@@ -208,9 +220,11 @@ def keyframe_bound(problem: Problem, skeleton: Skeleton, options: RefineOptions,
         if best is None or res.success or res.status in OUT_OF_TIME + (MEMORY_CAP,) or \
                 res.violation < best[1].violation:
             best = (prog, res)  # of infeasible attempts, the nearest to feasible tells what to blame
-        settled = res.success or res.status in OUT_OF_TIME + (MEMORY_CAP,) or res.status.startswith("structurally")
+        settled = res.success or res.status in OUT_OF_TIME + (MEMORY_CAP,) or \
+            res.status.startswith("structurally")
         if settled or (deadline is not None and time.perf_counter() >= deadline):
             break
+    assert best is not None  # the first attempt either returns or sets it
     prog, res = best
     frames = decode(prog, res.x, modes).frames if res.success else {}
     bound = KeyframeBound(skeleton, res, prog.q_of(res.x), 0.0, named=named, frames=frames)
@@ -228,9 +242,11 @@ def refined_path(problem: Problem, bound: KeyframeBound, options: RefineOptions,
     sol = path_solution(problem, bound, options, deadline)
     tried = options.keyframe_attempts
     for _ in range(options.restarts):
-        if sol.status in ("solved", "budget", "capped") or (deadline is not None and time.perf_counter() >= deadline):
+        out_of_time = deadline is not None and time.perf_counter() >= deadline
+        if sol.status in ("solved", "budget", "capped") or out_of_time:
             break
-        other = keyframe_bound(problem, bound.skeleton, options, deadline=deadline, attempts=range(tried, tried + 1))
+        other = keyframe_bound(problem, bound.skeleton, options, deadline=deadline,
+                               attempts=range(tried, tried + 1))
         tried += 1
         if other.feasible and np.abs(other.q - bound.q).max() > 1e-3:
             alt = path_solution(problem, other, options, deadline)
@@ -261,7 +277,8 @@ def _path_solution(problem: Problem, bound: KeyframeBound, options: RefineOption
     first, if it fails from the path that cut through, from the path's own warm start)."""
     checkpoint("the path's warm start")
     skeleton = bound.skeleton
-    sol = Solution(skeleton, "infeasible", stages={"keyframes": bound.result}, times={"keyframes_s": bound.time_s})
+    sol = Solution(skeleton, "infeasible", stages={"keyframes": bound.result},
+                   times={"keyframes_s": bound.time_s})
     t1 = time.perf_counter()
     world, opts = problem.world, problem.scene.options
     start = _interpolate(bound.q, opts.steps)
@@ -274,7 +291,8 @@ def _path_solution(problem: Problem, bound: KeyframeBound, options: RefineOption
     checkpoint("the approach rows")
     approach = path_rows(world, layout, modes, switches, dict(problem.refinement.approach))
     sol = _path(problem, sol, layout, x0, options, deadline, t1, named=bound.named, approach=approach)
-    stage, before = "path", (np.inf, ())
+    stage = "path"
+    before: tuple[float, tuple[float, ...]] = (np.inf, ())
     for r in range(REPAIR_ROUNDS):
         cuts = _corner_cuts(sol)
         depth = sol.certificate.failures()[0].depth if cuts else 0.0  # type: ignore[union-attr]
@@ -285,12 +303,13 @@ def _path_solution(problem: Problem, bound: KeyframeBound, options: RefineOption
         layout = replace(layout, substeps=(opts.substeps + 1) * REPAIR_SUBSTEPS - 1) if r == 0 else \
             replace(layout, extra=tuple(sorted(set(layout.extra) | _around(cuts, layout))))
         x, stage = sol.stages[stage].x, "path_dense" if r == 0 else f"path_dense_{r + 1}"
-        repaired = _path(problem, replace(sol, stages=dict(sol.stages)), layout, x, options, deadline, t1, stage,
-                         bound.named, approach)
-        if repaired.status == "infeasible" and r == 0:  # stuck where it cut through: from the warm start instead
+        repaired = _path(problem, replace(sol, stages=dict(sol.stages)), layout, x, options, deadline, t1,
+                         stage, bound.named, approach)
+        if repaired.status == "infeasible" and r == 0:
+            # stuck where it cut through: from the warm start instead
             stage = "path_dense_from_start"
-            repaired = _path(problem, replace(sol, stages=dict(sol.stages)), layout, x0, options, deadline, t1,
-                             stage, bound.named, approach)
+            repaired = _path(problem, replace(sol, stages=dict(sol.stages)), layout, x0, options, deadline,
+                             t1, stage, bound.named, approach)
         if repaired.status not in ("solved", "uncertified"):
             break
         sol = repaired
@@ -306,7 +325,7 @@ def homotopy_start(problem: Problem, bound: KeyframeBound, start: np.ndarray, se
 
     world, steps, margin = problem.world, problem.scene.options.steps, problem.scene.options.margin
     switches, modes = problem.modes(bound.skeleton)
-    out = start.reshape(-1, world.nq).copy()
+    out: np.ndarray = start.reshape(-1, world.nq).copy()
     for j in range(len(bound.skeleton)):
         checkpoint("the path's warm start")
         frames = {b: f[j] for b, f in bound.frames.items()}
@@ -344,9 +363,10 @@ def approach_checks(actions: int, steps: int) -> tuple[float, ...]:
 
 def _corner_cuts(sol: Solution) -> tuple[float, ...]:
     """Where [path points] an uncertified path fails only by collisions between its check points."""
-    if sol.status != "uncertified" or [c.name for c in sol.certificate.failures()] != ["collisions"]:  # type: ignore
+    cert = sol.certificate
+    if sol.status != "uncertified" or cert is None or [c.name for c in cert.failures()] != ["collisions"]:
         return ()
-    return sol.certificate.failures()[0].at  # type: ignore[union-attr]
+    return cert.failures()[0].at
 
 
 def _around(cuts: tuple[float, ...], layout: Layout) -> set[float]:
@@ -365,12 +385,13 @@ def _path(problem: Problem, sol: Solution, layout: Layout, x0: np.ndarray, optio
     switches, modes = problem.modes(sol.skeleton)
     hessian = path_hessian(options.path_hessian, layout.points * problem.world.nq)
     try:
-        prog, path = _solve_stage(problem.world, layout, modes, switches, x0, options, hessian, deadline, named,
-                                  options.path_window, approach)
+        prog, path = _solve_stage(problem.world, layout, modes, switches, x0, options, hessian, deadline,
+                                  named, options.path_window, approach)
     except LimitHit as hit:
         sol.stages[stage] = stopped(hit, x0)
         sol.status = failure_status(sol.stages[stage])
-        sol.reason = f"{'budget spent' if hit.kind == 'budget' else 'memory cap reached'} before the {stage} program"
+        spent = "budget spent" if hit.kind == "budget" else "memory cap reached"
+        sol.reason = f"{spent} before the {stage} program"
         return sol
     sol.stages[stage] = path
     sol.times["path_s"] = time.perf_counter() - t1
@@ -378,7 +399,8 @@ def _path(problem: Problem, sol: Solution, layout: Layout, x0: np.ndarray, optio
         sol.status = failure_status(path)
         sol.reason = f"{stage} infeasible ({path.status}); worst: {path.worst} by {path.violation:.3g}"
         if sol.status != "infeasible":
-            sol.reason = f"{'budget spent' if sol.status == 'budget' else 'memory cap reached'} in the {stage} program"
+            spent = "budget spent" if sol.status == "budget" else "memory cap reached"
+            sol.reason = f"{spent} in the {stage} program"
             return sol
         sol.failed_action = int(np.argmax(action_violations(prog, path.x))) if len(sol.skeleton) else None
         return sol
@@ -400,14 +422,13 @@ def _solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list
     a row left out ends up violated, add the rows near the solution and solve again from it
     (at most three rounds). A solution IPOPT stopped short of optimal (FEASIBLE_STOPS) is
     solved once more from itself, so that it converges. IPOPT stops at the deadline."""
-    active = None
-    cands = candidates(world, layout, modes, switches, window)
+    initial = candidates(world, layout, modes, switches, window)
     named = named if named is not None else skeleton_rows(world, modes, switches)
     polished: tuple[Program, NlpResult] | None = None
     limits = limits_of(options, deadline)
+    cands: Candidates | None = initial
+    active = initial.near(x0, window)
     for _ in range(3):
-        if active is None:
-            active = cands.near(x0, window)
         if _stop(limits, polished):
             return polished  # type: ignore[return-value]
         prog = build_program(world, layout, modes, switches, x0=x0, active=active, cands=cands, named=named,
@@ -444,8 +465,8 @@ def _stop(limits: Limits, polished: tuple[Program, NlpResult] | None) -> bool:
 def _certified(problem: Problem, sol: Solution, prog: Program, res: NlpResult, modes: list[Mode],
                switches: list[Switch | None], t0: float) -> Solution:
     sol.trajectory = decode(prog, res.x, modes)
-    sol.certificate = certify(problem.world, problem.refinement, sol.trajectory, list(sol.skeleton.states), switches,
-                              problem.tolerances)
+    sol.certificate = certify(problem.world, problem.refinement, sol.trajectory, list(sol.skeleton.states),
+                              switches, problem.tolerances)
     sol.cost = res.cost
     sol.status = "solved" if sol.certificate.ok else "uncertified"
     sol.reason = "" if sol.certificate.ok else "certificate " + sol.certificate.summary()
@@ -490,7 +511,8 @@ def _restart(world: World, x: np.ndarray, rng: np.random.Generator) -> np.ndarra
     return out.ravel()
 
 
-def _perturbed(world: World, x: np.ndarray, rng: np.random.Generator, scale: float = WARM_NOISE) -> np.ndarray:
+def _perturbed(world: World, x: np.ndarray, rng: np.random.Generator,
+               scale: float = WARM_NOISE) -> np.ndarray:
     """Seeded noise on the free points (breaks the symmetry of straight lines through
     obstacle centres), clipped to the joint limits."""
     noise = rng.normal(scale=scale, size=x.shape)

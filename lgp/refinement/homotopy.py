@@ -37,6 +37,7 @@ import logging
 import math
 from collections.abc import Collection
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -45,6 +46,10 @@ from lgp.geometry.distance import PairDistance
 from lgp.geometry.world import BodyRef, World
 from lgp.modes.modes import Mode
 from lgp.modes.tolerances import Tolerances
+
+if TYPE_CHECKING:  # imported lazily at run time; pinocchio and coal have no stubs (Any to mypy)
+    import coal
+    import pinocchio as pin
 
 log = logging.getLogger(__name__)
 
@@ -68,14 +73,14 @@ class _Robot:
     the robot's own model), then the obstacles and objects (`index[ref]`)."""
 
     name: str
-    model: object
-    data: object
-    gmodel: object
-    gdata: object
+    model: pin.Model
+    data: pin.Data
+    gmodel: pin.GeometryModel
+    gdata: pin.GeometryData  # None until SegmentValidity._classify
     q: slice
     moves: bool
-    index: dict
-    pairs: list  # indices into SegmentValidity.pairs of the pairs checked in this model
+    index: dict[BodyRef, int]
+    pairs: list[int]  # indices into SegmentValidity.pairs of the pairs checked in this model
 
 
 @dataclass(frozen=True)
@@ -89,13 +94,13 @@ class _Pair:
         return f"{self.a} vs {self.b}"
 
 
-def _sphere(geom) -> tuple[np.ndarray, float]:  # type: ignore[no-untyped-def]
+def _sphere(geom: coal.CollisionGeometry) -> tuple[np.ndarray, float]:
     """Local centre (3,) and radius [m] of a sphere bounding a coal geometry."""
     geom.computeLocalAABB()
     return np.array(geom.aabb_center, dtype=float).reshape(3), float(geom.aabb_radius)
 
 
-def _distance(pd: PairDistance, t_a, t_b) -> float:  # type: ignore[no-untyped-def]
+def _distance(pd: PairDistance, t_a: coal.Transform3s, t_b: coal.Transform3s) -> float:
     """Signed distance [m] of a pair at coal transforms, with its EPA fallback requests."""
     d = math.nan
     for req in pd.chain:
@@ -184,21 +189,23 @@ class SegmentValidity:
             gm = pin.GeometryModel()
             for g in robot.geometry.geometryObjects:
                 gm.addGeometryObject(pin.GeometryObject(g))
-            index = {("link", name, i): i for i in range(len(robot.geometry.geometryObjects))}
+            links = range(len(robot.geometry.geometryObjects))
+            index: dict[BodyRef, int] = {("link", name, i): i for i in links}
             for ref, pose in self.fixed.items():
                 index[ref] = gm.addGeometryObject(pin.GeometryObject(
                     f"{ref[0]}/{ref[1]}", 0, 0, pin.SE3(pose[:3, :3], pose[:3, 3]), world.shapes[ref]))
             data = robot.model.createData()
             pin.framesForwardKinematics(robot.model, data, self.q_a[sl])
             gripper = robot.model.frames[robot.gripper_frame]
-            for b, holder in self.mode.held:
+            for obj, holder in self.mode.held:
                 if holder != name:
                     continue
-                rel = np.linalg.inv(np.array(data.oMf[robot.gripper_frame].homogeneous)) @ frames[b]
+                rel = np.linalg.inv(np.array(data.oMf[robot.gripper_frame].homogeneous)) @ frames[obj]
                 joint = int(gripper.parentJoint)
                 placement = gripper.placement * pin.SE3(rel[:3, :3], rel[:3, 3])
-                index[("object", b)] = gm.addGeometryObject(pin.GeometryObject(
-                    f"object/{b}", joint, int(robot.gripper_frame), placement, world.shapes[("object", b)]))
+                shape = world.shapes[("object", obj)]
+                index[("object", obj)] = gm.addGeometryObject(pin.GeometryObject(
+                    f"object/{obj}", joint, int(robot.gripper_frame), placement, shape))
             self.robots[name] = _Robot(name, robot.model, data, gm, None, sl, moves, index, [])
 
     def _classify(self) -> None:
@@ -207,7 +214,7 @@ class SegmentValidity:
         pin = self.pin
         self.cross: list[int] = []
         for k, p in enumerate(self.pairs):
-            owners = {self.owner(p.a), self.owner(p.b)} - {None}
+            owners = {o for o in (self.owner(p.a), self.owner(p.b)) if o is not None}
             if not any(self.robots[r].moves for r in owners):
                 continue
             if len(owners) == 1:
@@ -232,7 +239,9 @@ class SegmentValidity:
         if ref in self.fixed:
             t = self.fixed[ref]
             return t[:3, :3], t[:3, 3]
-        rob = self.robots[self.owner(ref)]
+        owner = self.owner(ref)
+        assert owner is not None, f"{ref} neither stays put nor has a robot"
+        rob = self.robots[owner]
         m = rob.gdata.oMg[rob.index[ref]]
         return np.array(m.rotation), np.array(m.translation)
 
@@ -261,8 +270,8 @@ class SegmentValidity:
             log.debug("homotopy: %s keeps %.4f m, not %.4f m (%.4f m at q_a, %.4f m at q_b)",
                       self.pairs[k].name, self.need[k], rule[k], self.d_a[k], self.d_b[k])
         for rob in self.robots.values():
-            for c, k in enumerate(rob.pairs):
-                rob.gdata.collisionRequests[c].security_margin = float(self.need[k])
+            for c, pair in enumerate(rob.pairs):
+                rob.gdata.collisionRequests[c].security_margin = float(self.need[pair])
         self._prepare_cross()
         self.update(self.q_a)
 
@@ -275,7 +284,7 @@ class SegmentValidity:
 
     def _prepare_cross(self) -> None:
         """Bounding spheres of the pairs between robots."""
-        spheres = {}
+        spheres: dict[BodyRef, tuple[np.ndarray, float]] = {}
         for k in self.cross:
             for ref in (self.pairs[k].a, self.pairs[k].b):
                 spheres.setdefault(ref, _sphere(self.world.shapes[ref]))
@@ -309,7 +318,8 @@ class SegmentValidity:
             (ca, sa), (cb, sb) = self._spheres[p.a], self._spheres[p.b]
             if float(np.linalg.norm(rb @ cb + pb - ra @ ca - pa)) - sa - sb >= need:
                 continue
-            t_a, t_b = coal.Transform3s(np.ascontiguousarray(ra), pa), coal.Transform3s(np.ascontiguousarray(rb), pb)
+            t_a = coal.Transform3s(np.ascontiguousarray(ra), pa)
+            t_b = coal.Transform3s(np.ascontiguousarray(rb), pb)
             if _distance(self.solvers[k], t_a, t_b) < need:
                 return False
         return True
@@ -404,7 +414,9 @@ def plan_segment(world: World, mode: Mode, frames: dict[str, np.ndarray], q_a: n
     return path
 
 
-def _bounds(world: World, dims: np.ndarray, q_a: np.ndarray, q_b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _bounds(
+    world: World, dims: np.ndarray, q_a: np.ndarray, q_b: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
     """Joint limits of the planned coordinates, widened to hold both endpoints; infinite
     limits become ±π around the endpoints."""
     lo, hi = world.limits()
@@ -436,7 +448,7 @@ def _rrt_connect(check: SegmentValidity, goal: np.ndarray, time_s: float, seed: 
     space.setBounds(bounds)
     ss = og.SimpleSetup(space)
 
-    def valid(state) -> bool:  # type: ignore[no-untyped-def]
+    def valid(state: ob.State) -> bool:
         q[dims] = [state[i] for i in range(n)]
         return check.valid(q)
 
@@ -457,7 +469,9 @@ def _rrt_connect(check: SegmentValidity, goal: np.ndarray, time_s: float, seed: 
     simplifier.collapseCloseVertices(path, SIMPLIFY_STEPS)
     if path.getStateCount() <= count:
         path.interpolate(count)
-    return np.array([[path.getState(k)[i] for i in range(n)] for k in range(path.getStateCount())])
+    states: np.ndarray = np.array([[path.getState(k)[i] for i in range(n)]
+                                   for k in range(path.getStateCount())])
+    return states
 
 
 def _spread(check: SegmentValidity, states: np.ndarray, steps: int, resolution: float) -> np.ndarray:
@@ -470,7 +484,7 @@ def _spread(check: SegmentValidity, states: np.ndarray, steps: int, resolution: 
         return states
     s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(states, axis=0), axis=1))])
     t = np.linspace(0.0, s[-1], count)
-    out = np.array([np.interp(t, s, states[:, i]) for i in range(states.shape[1])]).T
+    out: np.ndarray = np.array([np.interp(t, s, states[:, i]) for i in range(states.shape[1])]).T
     full = np.tile(check.q_a, (count, 1))
     full[:, check.dims] = out
     bad = [k for k in range(steps) if not check.motion_valid(full[k], full[k + 1], resolution)]

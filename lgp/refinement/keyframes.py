@@ -71,7 +71,8 @@ def grasp_residuals(kind: str, r_rel: Any, p_rel: Any, obj: Body, hand: Hand) ->
         offset = 0.0 if hand.depth is None else h - hand.depth
         fingers = _fit_rows(cat, r_rel[0, 1], sx, sy, hand.max_open) if _round(obj) else \
             _finger_rows(cat, r_rel[0, 1], r_rel[1, 1], sx, sy, hand.max_open)  # a round body: any angle
-        return [("grasp_down", cat(r_rel[0, 2], r_rel[1, 2], r_rel[2, 2]), np.array([0, 0, -np.inf]), np.array([0, 0, -0.5])),
+        down = cat(r_rel[0, 2], r_rel[1, 2], r_rel[2, 2])
+        return [("grasp_down", down, np.array([0, 0, -np.inf]), np.array([0, 0, -0.5])),
                 ("grasp_at", p_rel - _vec(cat, 0.0, 0.0, offset), np.zeros(3), np.zeros(3))] + fingers
     a0, a1 = r_rel[0, 2], r_rel[1, 2]  # approach direction z_g in the object frame
     half = a0 * a0 * sx / 2 + a1 * a1 * sy / 2
@@ -80,7 +81,8 @@ def grasp_residuals(kind: str, r_rel: Any, p_rel: Any, obj: Body, hand: Hand) ->
     face = a0 * a1 if sx == sy else (a0 if sx < sy else a1)
     faces = [] if _round(obj) else [("grasp_face", cat(face), np.zeros(1), np.zeros(1))]  # round: any azimuth
     return [("grasp_level", cat(r_rel[2, 2], r_rel[2, 1]), np.zeros(2), np.zeros(2))] + faces + \
-        [("grasp_at", p_rel + inside * r_rel[:, 2], np.zeros(3), np.zeros(3))] + _fit_rows(cat, a0, sx, sy, hand.max_open)
+        [("grasp_at", p_rel + inside * r_rel[:, 2], np.zeros(3), np.zeros(3))] + \
+        _fit_rows(cat, a0, sx, sy, hand.max_open)
 
 
 def grip_width(obj: Body) -> float:
@@ -92,16 +94,19 @@ def _fit_rows(cat: Any, any_entry: Any, sx: float, sy: float, max_open: float) -
     """A row nothing can change that fails when the object is wider than the hand opens."""
     if min(sx, sy) <= max_open:
         return []
-    what = f"fingers_fit (the object is {min(sx, sy) * 1e3:.0f} mm wide, the gripper opens {max_open * 1e3:.0f} mm)"
+    what = f"fingers_fit (the object is {min(sx, sy) * 1e3:.0f} mm wide, " \
+        f"the gripper opens {max_open * 1e3:.0f} mm)"
     return [(what, cat(min(sx, sy) + 0.0 * any_entry), np.zeros(1), np.array([max_open]))]
 
 
 def _finger_rows(cat: Any, yx: Any, yy: Any, sx: float, sy: float, max_open: float) -> Rows:
     """The closing axis y_g = (yx, yy, ·) (object frame) spans the narrower extent, either if equal."""
     if sx == sy:
-        return [("grasp_faces", cat(yx * yy), np.zeros(1), np.zeros(1))] + _fit_rows(cat, yx, sx, sy, max_open)
-    along_x = sx < sy  # closing along x_b: y_g ⟂ y_b
-    return [("grasp_faces", cat(yy if along_x else yx), np.zeros(1), np.zeros(1))] + _fit_rows(cat, yx, sx, sy, max_open)
+        faces = cat(yx * yy)
+    else:
+        along_x = sx < sy  # closing along x_b: y_g ⟂ y_b
+        faces = cat(yy if along_x else yx)
+    return [("grasp_faces", faces, np.zeros(1), np.zeros(1))] + _fit_rows(cat, yx, sx, sy, max_open)
 
 
 def _round(obj: Body) -> bool:
@@ -140,7 +145,8 @@ def placement_rows(name: str, kind: str, obj: Body, obj_pose: Pose, frame: Pose,
     r_l, p_l = compose((frame[0].T, -(frame[0].T @ frame[1])), obj_pose)
     rows: Rows = [
         (f"{name}.on_surface", p_l[2] - obj.half_height() - surf.height, np.zeros(1), np.zeros(1)),
-        (f"{name}.upright", ca.vertcat(r_l[0, 2], r_l[1, 2], r_l[2, 2]), np.array([0, 0, 0.5]), np.array([0, 0, np.inf])),
+        (f"{name}.upright", ca.vertcat(r_l[0, 2], r_l[1, 2], r_l[2, 2]), np.array([0, 0, 0.5]),
+         np.array([0, 0, np.inf])),
     ]
     if kind == "stack":  # towers stand centred, not leaning to the edge of the tolerance
         return rows + [(f"{name}.centred", p_l[:2], np.zeros(2), np.zeros(2))]

@@ -44,7 +44,7 @@ class NamedRows:
     direct: bool = False  # cols index a path program's x, not the keyframe values
     build_s: float = 0.0  # what building them took [s]: their derivatives take a multiple (HESSIAN_COST)
     _hessian: ca.Function | None = field(default=None, repr=False)
-    _callback: Any = field(default=None, repr=False)
+    _callback: VectorFunction | None = field(default=None, repr=False)
 
     @property
     def size(self) -> int:
@@ -65,7 +65,8 @@ class NamedRows:
             reserve("the Jacobian of the named rows", JACOBIAN_COST * self.build_s)
             z = ca.SX.sym("z", self.cols.size)
             jac = ca.jacobian(self.rows(z), z)
-            values, jacobian = NumericFunction(self.rows), NumericFunction(ca.Function("named_rows_jacobian", [z], [jac]))
+            values = NumericFunction(self.rows)
+            jacobian = NumericFunction(ca.Function("named_rows_jacobian", [z], [jac]))
             self._callback = VectorFunction("named_rows", self.cols.size, self.size, lambda v: values(v)[0],
                                             lambda v: jacobian(v)[0], jac.sparsity)
         return self._callback
@@ -74,7 +75,8 @@ class NamedRows:
         """Indices in x of z, in a program with `steps` path steps per action."""
         if self.direct:
             return self.cols
-        return (self.cols // nq) * steps * nq + self.cols % nq
+        cols: np.ndarray = (self.cols // nq) * steps * nq + self.cols % nq
+        return cols
 
 
 def named_rows(x: ca.MX, rows: Any, lbg: np.ndarray, ubg: np.ndarray, blocks: list[Block],
@@ -93,7 +95,8 @@ def named_rows(x: ca.MX, rows: Any, lbg: np.ndarray, ubg: np.ndarray, blocks: li
     keep, lost = identities(c_z, z, lbg, ubg)
     if not keep.all():
         infeasible = infeasible + [f"{_block_of(blocks, i)}: {why}" for i, why in lost]
-        c_z, lbg, ubg, blocks = c_z[np.flatnonzero(keep).tolist()], lbg[keep], ubg[keep], _reblocked(blocks, keep)
+        c_z, lbg, ubg = c_z[np.flatnonzero(keep).tolist()], lbg[keep], ubg[keep]
+        blocks = _reblocked(blocks, keep)
     return NamedRows(ca.Function("named_rows", [z], [c_z]), cols, lbg, ubg, blocks, infeasible, direct=direct,
                      build_s=time.perf_counter() - t0)
 
@@ -102,7 +105,9 @@ def named_rows(x: ca.MX, rows: Any, lbg: np.ndarray, ubg: np.ndarray, blocks: li
 IDENTITY_SAMPLES = 3
 
 
-def identities(c: ca.SX, z: ca.SX, lbg: np.ndarray, ubg: np.ndarray) -> tuple[np.ndarray, list[tuple[int, str]]]:
+def identities(
+    c: ca.SX, z: ca.SX, lbg: np.ndarray, ubg: np.ndarray
+) -> tuple[np.ndarray, list[tuple[int, str]]]:
     """Rows that depend on z in form only (a planar arm's out-of-plane row: its gradient
     vanishes at every point, e.g. sin² + cos² − 1): which rows to keep, and for the constant
     ones outside their bounds, (row, why). IPOPT would count a constant equality as a degree of

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import casadi as ca
@@ -53,9 +54,9 @@ class NlpOptions:
         number("constr_tol", self.constr_tol, 1e-14, 1.0)
         choice("hessian", self.hessian, HESSIANS)
         number("print_level", self.print_level, 0, 12, integer=True)
-        choice("alpha_for_y", self.alpha_for_y, ("primal", "bound-mult", "min", "max", "full", "min-dual-infeas",
-                                                 "safer-min-dual-infeas", "primal-and-full", "dual-and-full",
-                                                 "acceptor"))
+        choice("alpha_for_y", self.alpha_for_y, ("primal", "bound-mult", "min", "max", "full",
+                                                 "min-dual-infeas", "safer-min-dual-infeas",
+                                                 "primal-and-full", "dual-and-full", "acceptor"))
 
 
 @dataclass
@@ -97,7 +98,8 @@ def solve_program(program: Program, options: NlpOptions = NlpOptions()) -> NlpRe
         opts["hess_lag"] = hessian_of_lagrangian(program, options.hessian != "flat-distances")
     stop = None
     if options.deadline is not None or options.max_memory_bytes is not None:
-        stop = _Stop(Limits(options.deadline, options.max_memory_bytes), program.x.shape[0], program.g.shape[0])
+        limits = Limits(options.deadline, options.max_memory_bytes)
+        stop = _Stop(limits, program.x.shape[0], program.g.shape[0])
         opts["iteration_callback"] = stop
     solver = ca.nlpsol("refine", "ipopt", nlp_problem(program), opts)
     out = solver(x0=program.x0, lbx=program.lbx, ubx=program.ubx, lbg=program.lbg, ubg=program.ubg)
@@ -118,6 +120,7 @@ def nlp_problem(program: Program) -> dict[str, ca.MX]:
     x = program.x
     g = ca.vertcat(*[part.function()(x[cols]) for part, cols in program.row_parts()])
     if program.distances is not None:
+        assert program.margins is not None  # set with the distance rows
         g = ca.vertcat(g, program.keep[0](x) - ca.DM(program.margins))
     return {"x": x, "f": ca.Function("cost", [x], [program.f]).expand()(x), "g": g}
 
@@ -149,7 +152,8 @@ class _Stop(ca.Callback):
 
     def __init__(self, limits: Limits, nx: int, ng: int) -> None:
         ca.Callback.__init__(self)
-        self.limits, self.sizes, self.hit = limits, (nx, 1, ng, nx, ng, 0), None
+        self.limits, self.sizes = limits, (nx, 1, ng, nx, ng, 0)
+        self.hit: str | None = None
         self.construct("stop", {})
 
     def get_n_in(self) -> int:
@@ -164,7 +168,7 @@ class _Stop(ca.Callback):
     def get_sparsity_in(self, i: int) -> ca.Sparsity:
         return ca.Sparsity.dense(self.sizes[i], 1)
 
-    def eval(self, arg: list) -> list:
+    def eval(self, arg: Sequence[ca.DM]) -> list[float]:
         self.hit = self.limits.hit()
         return [0.0 if self.hit is None else 1.0]
 
@@ -185,7 +189,8 @@ def hessian_of_lagrangian(program: Program, pose_curvature: bool = True) -> ca.F
         n += part.size
     if program.distances is not None and pose_curvature:
         rows = program.distances
-        curvature = MatrixFunction("distance_curvature", (rows.nx, rows.size), rows.curvature, rows.curvature_sparsity)
+        curvature = MatrixFunction("distance_curvature", (rows.nx, rows.size), rows.curvature,
+                                   rows.curvature_sparsity)
         program.keep.append(curvature)
         h += curvature(x, lam_g[n:])
     return ca.Function("hess_lag", [x, ca.MX.sym("p", 0), lam_f, lam_g], [h],

@@ -32,7 +32,8 @@ class RefineOptions:
     # (keyframe programs: lgp.refinement.program.ACTIVE_WINDOW); measured, 3 seeds: 0.03 m
     # instead of 0.1 m cuts tower-3's path from 870-950 to 430-750 ms, the wall's 850-1180 to 490-590
     path_window: float = 0.03
-    keyframe_attempts: int = 2  # IPOPT runs from different noise before a keyframe program counts as infeasible
+    #: IPOPT runs from different noise before a keyframe program counts as infeasible
+    keyframe_attempts: int = 2
     # auto: flat-distances (cheapest per iteration) up to AUTO_FLAT_VARIABLES decision variables,
     # linear-distances above (fewer iterations pay on long paths); the exact one costs seconds to build
     path_hessian: str = "auto"

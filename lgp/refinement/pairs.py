@@ -39,7 +39,8 @@ def segment_pairs(world: World, switches: list[Switch | None], modes: list[Mode]
     """Every pair that must keep apart in segment j = `segment` (mode m_j), in a deterministic
     order, on its last step (`ahead`) or its first (`behind`) or elsewhere (lgp.refinement.contacts)."""
     return mode_pairs(world, modes[segment], hand_free(switches, modes, segment), margin,
-                      hand_near(switches, modes, segment, ahead, behind), settling(switches, segment, ahead, behind))
+                      hand_near(switches, modes, segment, ahead, behind),
+                      settling(switches, segment, ahead, behind))
 
 
 def settling(switches: list[Switch | None], segment: int, ahead: bool, behind: bool) -> set[str]:
@@ -65,7 +66,9 @@ def mode_pairs(world: World, mode: Mode, held: set[tuple[str, str]], margin: flo
     return pairs
 
 
-def _robot_pairs(world: World, held: set[tuple[str, str]], near: set[tuple[str, str]], margin: float) -> list[Pair]:
+def _robot_pairs(
+    world: World, held: set[tuple[str, str]], near: set[tuple[str, str]], margin: float
+) -> list[Pair]:
     pairs: list[Pair] = []
     names = list(world.robots)
     for r in names:
@@ -75,7 +78,8 @@ def _robot_pairs(world: World, held: set[tuple[str, str]], near: set[tuple[str, 
             for b in world.scene.objects:
                 if link in hand and (r, b.name) in held:
                     continue
-                pairs.append(Pair(link, ("object", b.name), 0.0 if link in hand and (r, b.name) in near else margin, True))
+                kept = 0.0 if link in hand and (r, b.name) in near else margin
+                pairs.append(Pair(link, ("object", b.name), kept, True))
         pairs += [Pair(a, b, 0.0, True) for a, b in world.self_pairs(r)]
         for r2 in names[names.index(r) + 1:]:
             pairs += [Pair(a, b, margin, True) for a in world.links(r) for b in world.links(r2)]
@@ -92,8 +96,8 @@ def _object_pairs(world: World, mode: Mode, margin: float, settle: set[str]) -> 
             ref = ("obstacle", o.name)
             if ref != under:
                 held_margin = 0.0 if ref in supports else margin
-                pairs.append(Pair(("object", b), ref, held_margin if mode.is_held(b) else 0.0, mode.is_held(b),
-                                  ref in supports))
+                pairs.append(Pair(("object", b), ref, held_margin if mode.is_held(b) else 0.0,
+                                  mode.is_held(b), ref in supports))
         for c in objects[i + 1:]:
             if _rests_on(world, mode, b, c) or _rests_on(world, mode, c, b):
                 continue

@@ -38,7 +38,8 @@ from lgp.resources import checkpoint
 
 @dataclass
 class Program:
-    """An inspectable NLP: min f(x) s.t. lbg ≤ g(x) ≤ ubg, lbx ≤ x ≤ ubx; x = vec(Q), Q = nq × (N+1)."""
+    """An inspectable NLP: min f(x) s.t. lbg ≤ g(x) ≤ ubg, lbx ≤ x ≤ ubx; x = vec(Q),
+    Q = nq × (N+1)."""
 
     layout: Layout
     nq: int
@@ -202,7 +203,8 @@ class Candidates:
 
     def __post_init__(self) -> None:
         if self.margins.size:  # farther pairs only need to be known far: coal skips them
-            self.all_rows = self.rows(np.arange(self.margins.size), float(self.margins.max()) + self.window + 0.005)
+            cap = float(self.margins.max()) + self.window + 0.005
+            self.all_rows = self.rows(np.arange(self.margins.size), cap)
 
     def rows(self, idx: np.ndarray, cap: float) -> DistanceRows:
         """The distance rows of candidates idx."""
@@ -342,8 +344,8 @@ def _collisions(b: _Builder, window: float) -> Candidates:
     side_a, side_b, geoms_a, geoms_b, margins, keys = [], [], [], [], [], []
     for (ra, rb), hits in sorted(where.items(), key=repr):
         checkpoint("the distance rows")
-        for c, m in hits:
-            pa, pb = b.placement(ra, c), b.placement(rb, c)
+        for point, m in hits:
+            pa, pb = b.placement(ra, point), b.placement(rb, point)
             if not (b.moves(pa) or b.moves(pb)):
                 continue
             side_a.append(pa)
@@ -351,7 +353,7 @@ def _collisions(b: _Builder, window: float) -> Candidates:
             geoms_a.append(b.world.shapes[ra])
             geoms_b.append(b.world.shapes[rb])
             margins.append(m)
-            keys.append((ra, rb, c))
+            keys.append((ra, rb, point))
     return Candidates(b.world, b.layout, (side_a, side_b), (geoms_a, geoms_b), np.array(margins, dtype=float),
                       keys, Offsets(b.x, b.offsets), window)
 
@@ -381,8 +383,10 @@ def _stack_rows(b: _Builder) -> tuple[Any, np.ndarray, np.ndarray, list[Block], 
     return stacked[keep], cat(lbs), cat(ubs), blocks, infeasible
 
 
-def _check_constant(name: str, values: np.ndarray, lo: np.ndarray, hi: np.ndarray, fixed: np.ndarray) -> list[str]:
+def _check_constant(
+    name: str, values: np.ndarray, lo: np.ndarray, hi: np.ndarray, fixed: np.ndarray
+) -> list[str]:
     """Messages for constant rows outside their bounds (tolerance 1e-6)."""
     bad = fixed & ((values < lo - 1e-6) | (values > hi + 1e-6))
-    return [f"{name}: row {int(i)} is {values[i]:.4g}, must be in [{lo[i]:.4g}, {hi[i]:.4g}] and nothing can change it"
-            for i in np.flatnonzero(bad)]
+    return [f"{name}: row {int(i)} is {values[i]:.4g}, must be in [{lo[i]:.4g}, {hi[i]:.4g}] "
+            "and nothing can change it" for i in np.flatnonzero(bad)]

@@ -16,13 +16,14 @@ import casadi as ca
 import numpy as np
 
 from lgp.geometry.pose import compose, inverse, pose_column, pose_from_column
+from lgp.geometry.robot import Robot
 from lgp.geometry.world import World
 from lgp.modes.modes import Mode, Switch
 from lgp.refinement.keyframes import Hand, Rows, grasp_rows, placement_rows, surface
 from lgp.refinement.layout import CheckPoint, Layout
 
 
-def gripper_function(robot: Any) -> ca.Function:
+def gripper_function(robot: Robot) -> ca.Function:
     """q_r -> pose column of the robot's gripper frame."""
     return robot.kinematics.function([robot.gripper_frame])
 
@@ -35,7 +36,8 @@ class ObjectTrack:
         self.world, self.layout, self.modes, self.switches = world, layout, modes, switches
         self.gripper_column = gripper_column
         self.objects = [b.name for b in world.scene.objects]
-        self.state: list[dict[str, tuple]] = [{b.name: ("rest", _column_of(b.pose)) for b in world.scene.objects}]
+        self.state: list[dict[str, tuple]] = [{b.name: ("rest", _column_of(b.pose))
+                                               for b in world.scene.objects}]
         for k, sw in enumerate(switches, start=1):
             self.state.append(self._after(self.state[-1], sw, layout.keyframe(k)))
 
@@ -57,7 +59,8 @@ class ObjectTrack:
             return pose_from_column(state[1])
         return compose(pose_from_column(self.gripper_column(state[1], point)), pose_from_column(state[2]))
 
-    def pose_matrix(self, obj: str, checks: list[CheckPoint], gripper_matrix: Callable[[str, list[int]], Any]) -> Any:
+    def pose_matrix(self, obj: str, checks: list[CheckPoint],
+                    gripper_matrix: Callable[[str, list[int]], Any]) -> Any:
         """12 × len(checks) pose columns of `obj` at every check point, built per mode with one
         mapped composition G_r(q) T_b for the held ones; `gripper_matrix(r, cs)` gives the
         gripper's pose columns at check points cs."""
@@ -97,7 +100,8 @@ class ObjectTrack:
         grip = pose_from_column(self.gripper_column(str(sw.taker), point))
         robot = self.world.robots[str(sw.taker)]
         hand = Hand(robot.spec.grasp_depth, robot.max_open)
-        return grasp_rows(name, sw.grasp, grip, self.world.scene.body(sw.object), self._pose_at(before, point), hand)
+        body = self.world.scene.body(sw.object)
+        return grasp_rows(name, sw.grasp, grip, body, self._pose_at(before, point), hand)
 
     def _placement(self, name: str, k: int, sw: Switch, body: Any) -> Rows:
         surf = surface(self.world.scene, sw.support or "")
@@ -116,7 +120,8 @@ def _compose_fn() -> ca.Function:
     """(a, b) pose columns -> pose column of a·b, built once."""
     if not _COMPOSE:
         a, b = ca.SX.sym("a", 12), ca.SX.sym("b", 12)
-        _COMPOSE.append(ca.Function("compose", [a, b], [pose_column(compose(pose_from_column(a), pose_from_column(b)))]))
+        product = pose_column(compose(pose_from_column(a), pose_from_column(b)))
+        _COMPOSE.append(ca.Function("compose", [a, b], [product]))
     return _COMPOSE[0]
 
 

@@ -74,7 +74,9 @@ class SearchOutcome:
         return self.limit == "budget"
 
 
-def tree_search(problem: Problem, options: SolveOptions, t0: float, progress: Progress = quiet) -> SearchOutcome:
+def tree_search(
+    problem: Problem, options: SolveOptions, t0: float, progress: Progress = quiet
+) -> SearchOutcome:
     """Search skeletons of `problem` from time t0 until top_k are certified or a limit ends it;
     each step reported to `progress` (lgp.search.events)."""
     deadline = t0 + options.budget_s
@@ -120,7 +122,9 @@ def tree_search(problem: Problem, options: SolveOptions, t0: float, progress: Pr
     return out
 
 
-def _symbolic(problem: Problem, options: SolveOptions, limits: Limits) -> tuple[SearchOutcome, SearchSpace | None]:
+def _symbolic(
+    problem: Problem, options: SolveOptions, limits: Limits
+) -> tuple[SearchOutcome, SearchSpace | None]:
     """The state graph, explored once, breadth-first, within the limits and down to the length
     limit; its search space, or None (with the outcome's limit) when no goal state was reached."""
     graph = StateGraph.build(problem.task, options.max_states, limits=limits, max_length=options.max_length,
@@ -131,14 +135,16 @@ def _symbolic(problem: Problem, options: SolveOptions, limits: Limits) -> tuple[
         out.limit, out.where = _SYMBOLIC_STOP[graph.stop], "symbolic"
         stats.max_length = options.max_length if options.max_length is not None else 0
         return out, None
-    stats.max_length = options.max_length if options.max_length is not None else graph.goal_depth + options.extra_length
+    stats.max_length = options.max_length if options.max_length is not None else \
+        graph.goal_depth + options.extra_length
     if graph.truncated:
         out.where = f"symbolic:{graph.stop}"  # the tree runs on states generated on the fly
     return out, space_of(problem.task, graph)
 
 
 #: a symbolic search that reached no goal state, by why its exploration stopped
-_SYMBOLIC_STOP = {None: "unreachable", "depth": "length", "states": "states", "budget": "budget", "memory": "memory"}
+_SYMBOLIC_STOP = {None: "unreachable", "depth": "length", "states": "states", "budget": "budget",
+                  "memory": "memory"}
 
 
 def _beyond(space: SearchSpace, longest: int, options: SolveOptions) -> str | None:
@@ -160,7 +166,8 @@ class _Reporter:
 
     def __call__(self, kind: str, skeleton: str, detail: str = "") -> None:
         best = self.out.solved[0].cost if self.out.solved else math.nan
-        self.progress(Event(kind, time.perf_counter() - self.t0, skeleton, detail, self.out.stats.skeletons, best))
+        elapsed = time.perf_counter() - self.t0
+        self.progress(Event(kind, elapsed, skeleton, detail, self.out.stats.skeletons, best))
 
 
 def _evaluate(problem: Problem, bounds: PrefixBounds, skeleton: Skeleton, options: SolveOptions,
@@ -176,7 +183,8 @@ def _evaluate(problem: Problem, bounds: PrefixBounds, skeleton: Skeleton, option
         if not prefix.feasible and not prefix.stopped:
             reason += f"; so is its prefix up to action {i + 1}: that subtree is pruned"
         elif prefix.feasible:
-            reason += f"; its prefix up to action {i + 1} alone is feasible: the conflict is with later actions"
+            reason += f"; its prefix up to action {i + 1} alone is feasible: " \
+                "the conflict is with later actions"
     return failed_keyframes(bound, reason)
 
 

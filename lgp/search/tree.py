@@ -81,7 +81,8 @@ class Frontier:
             if h is None or len(node.actions) + 1 + h > self.max_length:
                 continue
             trip = child in node.path[node.since:]
-            if trip and not (len(node.path) >= 2 and child == node.path[-2] and node.trips < self.round_trips):
+            back = len(node.path) >= 2 and child == node.path[-2] and node.trips < self.round_trips
+            if trip and not back:
                 continue
             since = len(node.path) if trip else node.since
             self.push(Node(node.actions + (a,), node.path + (child,), h, node.trips + trip, since))

@@ -49,4 +49,5 @@ def _static(world: World) -> dict[str, np.ndarray]:
 def abstraction(world: World, refinement: Refinement, mode: Mode, poser: Poser, q: np.ndarray,
                 frames: dict[str, np.ndarray], candidates: set[Atom], tol: Tolerances) -> set[Atom]:
     """Φ(q) restricted to `candidates`: those of them that hold geometrically."""
-    return {a for a in candidates if fluent_problem(world, refinement, mode, poser, q, frames, a, tol) is None}
+    return {a for a in candidates
+            if fluent_problem(world, refinement, mode, poser, q, frames, a, tol) is None}

@@ -36,7 +36,8 @@ def free_hands(switches: list[Switch | None], modes: list[Mode], j: int) -> set[
     if ahead is not None and ahead.taker is not None and ahead.grasp in ENCLOSING_GRASPS:
         out.add((ahead.taker, ahead.object))
     behind = switches[j - 1] if j >= 1 else None
-    if behind is not None and behind.leaver is not None and modes[j - 1].grasp(behind.object) in ENCLOSING_GRASPS:
+    if behind is not None and behind.leaver is not None and \
+            modes[j - 1].grasp(behind.object) in ENCLOSING_GRASPS:
         out.add((behind.leaver, behind.object))
     return out
 

@@ -66,7 +66,8 @@ def keyframe_fluents(world: World, refinement: Refinement, traj: Trajectory, sta
         for atom in sorted(s, key=str):
             why = fluent_problem(world, refinement, traj.modes[k], poser, traj.q[i], frames, atom, tol)
             if why is not None:
-                return Check("fluents", False, f"keyframe {k} (point {i}): {atom} not true geometrically: {why}")
+                detail = f"keyframe {k} (point {i}): {atom} not true geometrically: {why}"
+                return Check("fluents", False, detail)
     return Check("fluents", True, f"s_k ⊆ Φ(q_k) at all {len(states)} keyframes")
 
 
@@ -74,12 +75,14 @@ def handover_grasps(world: World, traj: Trajectory, switches: list[Switch | None
     """At every handover keyframe the giver still grasps the object (the receiver's grasp is
     `holding` in s_k, checked with the fluents)."""
     poser = Poser(world)
-    handovers = [(k, sw) for k, sw in enumerate(switches, start=1) if sw is not None and sw.kind == "handover"]
+    handovers = [(k, sw) for k, sw in enumerate(switches, start=1)
+                 if sw is not None and sw.kind == "handover"]
     for k, sw in handovers:
         i = traj.keyframes[k]
         poser.update(traj.q[i])
         kind = traj.modes[k - 1].grasp(sw.object)
-        why = grip_problem(world, poser, sw.robot, sw.object, traj.frames_at(i)[sw.object], kind, traj.q[i], tol)
+        frame = traj.frames_at(i)[sw.object]
+        why = grip_problem(world, poser, sw.robot, sw.object, frame, kind, traj.q[i], tol)
         if why is not None:
             return Check("handovers", False, f"keyframe {k}: {sw.robot} no longer grasps {sw.object}: {why}")
     return Check("handovers", True, f"both hands grasp the object at all {len(handovers)} handover keyframes")
@@ -90,9 +93,9 @@ def collisions(world: World, traj: Trajectory, switches: list[Switch | None], to
     sw = sweep(world, traj, switches, contact_tol=tol.contact)
     kinds = ", ".join(f"{k} {v * 1e3:.1f} mm" for k, v in (sw.kinds or {}).items())
     detail = (f"min distance {sw.worst:.4f} m ({sw.where}) over {sw.samples} distance evaluations, "
-              f"continuous between samples, at most {tol.contact * 1e3:.1f} mm penetration; smallest per kind: "
-              f"{kinds}; robot–obstacle clearance {sw.clearance * 1e3:.1f} mm against a margin of "
-              f"{tol.margin * 1e3:.1f} mm")
+              f"continuous between samples, at most {tol.contact * 1e3:.1f} mm penetration; "
+              f"smallest per kind: {kinds}; robot–obstacle clearance {sw.clearance * 1e3:.1f} mm against a "
+              f"margin of {tol.margin * 1e3:.1f} mm")
     if sw.open_steps:
         detail += f"; {sw.open_steps} steps between samples could not be settled"
     return Check("collisions", sw.ok, detail, sw.at, max(0.0, -sw.worst))

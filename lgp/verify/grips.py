@@ -14,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from lgp.geometry.distance import PairDistance
+from lgp.geometry.robot import Robot
 from lgp.geometry.scene import Body
 from lgp.geometry.world import World
 from lgp.modes.declaration import ENCLOSING_GRASPS
@@ -32,7 +33,8 @@ def width_across(body: Body, axis: np.ndarray) -> float:
     if body.shape == "sphere":
         return 2 * body.size[0]
     r, length = body.size[0], body.size[1] + (2 * body.size[0] if body.shape == "capsule" else 0.0)
-    return float(2 * r * np.hypot(u[0], u[1]) + (length if body.shape == "cylinder" else length - 2 * r) * u[2])
+    axial = length if body.shape == "cylinder" else length - 2 * r
+    return float(2 * r * np.hypot(u[0], u[1]) + axial * u[2])
 
 
 def _surface_distance(body: Body, p: np.ndarray) -> float:
@@ -94,15 +96,17 @@ def _fingers(world: World, poser: Poser, robot: str, obj: str, frame: np.ndarray
     return None
 
 
-def _finger_geoms(robot) -> set[int]:  # type: ignore[no-untyped-def]
+def _finger_geoms(robot: Robot) -> set[int]:
     """Collision geometries carried by the finger joints."""
     model = robot.model
     joints = {j for j in range(1, model.njoints) if model.idx_qs[j] in robot.finger_idx}
     return {i for i, g in enumerate(robot.geometry.geometryObjects) if g.parentJoint in joints}
 
 
-def _distance(poser: Poser, world: World, link: tuple, obj: str, pose: np.ndarray, frame: np.ndarray) -> float:
+def _distance(
+    poser: Poser, world: World, link: tuple, obj: str, pose: np.ndarray, frame: np.ndarray
+) -> float:
     key = (link, ("object", obj))
     if key not in poser.pair_distances:
         poser.pair_distances[key] = PairDistance(world.shapes[link], world.shapes[("object", obj)])
-    return poser.pair_distances[key].distance((pose[:3, :3], pose[:3, 3]), (frame[:3, :3], frame[:3, 3]))  # type: ignore
+    return poser.pair_distances[key].distance((pose[:3, :3], pose[:3, 3]), (frame[:3, :3], frame[:3, 3]))

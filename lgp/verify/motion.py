@@ -41,7 +41,8 @@ def limits_ok(world: World, q: np.ndarray, tol: float = Tolerances().joint) -> t
     if bad.size == 0:
         return True, "all joints within limits"
     i, j = bad[0]
-    return False, f"joint {world.joint_names()[j]} = {q[i, j]:.4f} at point {i} outside [{lo[j]:.4f}, {hi[j]:.4f}]"
+    return False, (f"joint {world.joint_names()[j]} = {q[i, j]:.4f} at point {i} "
+                   f"outside [{lo[j]:.4f}, {hi[j]:.4f}]")
 
 
 def modes_ok(world: World, traj: Trajectory, tol: float = 1e-6) -> tuple[bool, str]:
@@ -238,7 +239,9 @@ def _pose(world: World, poser: Poser, mode_holder: dict[str, str], rel: dict[str
     return world.scene.body(ref[1]).pose
 
 
-def _distance(world: World, poser: Poser, holder: dict[str, str], rel: dict[str, np.ndarray], p: Pair) -> float:
+def _distance(
+    world: World, poser: Poser, holder: dict[str, str], rel: dict[str, np.ndarray], p: Pair
+) -> float:
     ha, hb = _pose(world, poser, holder, rel, p.a), _pose(world, poser, holder, rel, p.b)
     key = (p.a, p.b)
     if key not in poser.pair_distances:
@@ -261,5 +264,6 @@ def start_distances(world: World, traj: Trajectory, switches: list[Switch | None
     for p in _pairs(world, traj, switches, 0):
         d = _distance(world, poser, dict(traj.modes[0].held), rel, p)
         if d < -tol:
-            out.append(f"start in collision: {_name(world, p.a)} and {_name(world, p.b)} penetrate by {-d:.4f} m")
+            out.append(f"start in collision: {_name(world, p.a)} and {_name(world, p.b)} "
+                       f"penetrate by {-d:.4f} m")
     return out

@@ -11,12 +11,14 @@ beyond j (its geometry, or the object the gripper holds). Other joint types get 
 
 from __future__ import annotations
 
+import coal
 import numpy as np
 
+from lgp.geometry.robot import Robot
 from lgp.geometry.world import World
 
 
-def shape_reach(shape) -> float:  # type: ignore[no-untyped-def]
+def shape_reach(shape: coal.CollisionGeometry) -> float:
     """Distance from a shape's own frame to its farthest point (its local AABB's sphere)."""
     shape.computeLocalAABB()
     return float(np.linalg.norm(shape.aabb_center) + shape.aabb_radius)
@@ -25,7 +27,7 @@ def shape_reach(shape) -> float:  # type: ignore[no-untyped-def]
 class _Chain:
     """One robot: per joint, which q entries move it (revolute, prismatic) and its offset sum."""
 
-    def __init__(self, robot, start: int, nq: int) -> None:  # type: ignore[no-untyped-def]
+    def __init__(self, robot: Robot, start: int, nq: int) -> None:
         model = robot.model
         self.rev = np.zeros((model.njoints, nq))
         self.pri = np.zeros((model.njoints, nq))
@@ -33,7 +35,8 @@ class _Chain:
         self.bounded = np.ones(model.njoints, dtype=bool)
         for j in range(1, model.njoints):
             for k in list(model.supports[j])[1:]:
-                kind, iq, nq_k = model.joints[k].shortname(), start + model.joints[k].idx_q, model.joints[k].nq
+                joint = model.joints[k]
+                kind, iq, nq_k = joint.shortname(), start + joint.idx_q, joint.nq
                 if kind.startswith("JointModelR") and nq_k == 1:
                     self.rev[j, iq] = 1.0
                 elif kind.startswith("JointModelP") and nq_k == 1:
@@ -50,7 +53,8 @@ class MotionBound:
     def __init__(self, world: World) -> None:
         self.world = world
         self.chains = {n: _Chain(r, world.q_slices[n].start, world.nq) for n, r in world.robots.items()}
-        self.links = {n: [(int(g.parentJoint), float(np.linalg.norm(g.placement.translation)) + shape_reach(g.geometry))
+        self.links = {n: [(int(g.parentJoint),
+                           float(np.linalg.norm(g.placement.translation)) + shape_reach(g.geometry))
                           for g in r.geometry.geometryObjects] for n, r in world.robots.items()}
         self.grippers = {}
         for n, r in world.robots.items():
@@ -91,5 +95,5 @@ class BodyMotion:
         a = np.abs(dq)
         r = self.rev @ a
         with np.errstate(invalid="ignore"):
-            out = np.where(r > 0, self.scale * r, 0.0) + self.pri @ a
+            out: np.ndarray = np.where(r > 0, self.scale * r, 0.0) + self.pri @ a
         return out

@@ -3,9 +3,14 @@ the CasADi expressions the program used)."""
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from lgp.geometry.world import World
+
+if TYPE_CHECKING:
+    from lgp.geometry.distance import PairDistance
 
 
 class Poser:
@@ -17,7 +22,7 @@ class Poser:
 
         self.pin, self.world = pin, world
         self.data = {n: (r.model.createData(), r.geometry.createData()) for n, r in world.robots.items()}
-        self.pair_distances: dict[tuple, object] = {}
+        self.pair_distances: dict[tuple, PairDistance] = {}
 
     def update(self, q: np.ndarray) -> None:
         for name, robot in self.world.robots.items():

@@ -58,7 +58,9 @@ def bodies_under(scene: Scene, frames: dict[str, np.ndarray], obj: str, tol: Tol
         if b.name == obj:
             continue
         face = top_face(b, frames.get(b.name, b.pose), tol)
-        if face is not None and -tol.contact <= bottom - face.height <= tol.touch and face.covers(pose[:2, 3]):
+        if face is None:
+            continue
+        if -tol.contact <= bottom - face.height <= tol.touch and face.covers(pose[:2, 3]):
             out.append(b.name)
     return out
 
@@ -70,7 +72,9 @@ def declared(scene: Scene, support: str) -> Support | None:
     return None
 
 
-def rests_on(scene: Scene, frames: dict[str, np.ndarray], obj: str, support: str, tol: Tolerances) -> str | None:
+def rests_on(
+    scene: Scene, frames: dict[str, np.ndarray], obj: str, support: str, tol: Tolerances
+) -> str | None:
     """Why on(obj, support) does not hold geometrically (None: it holds)."""
     pose, body = frames[obj], scene.body(obj)
     if pose[2, 2] < np.cos(tol.tilt):
@@ -88,12 +92,15 @@ def rests_on(scene: Scene, frames: dict[str, np.ndarray], obj: str, support: str
     return _inside(scene, frames, obj, decl, body, tol)
 
 
-def _centred(scene: Scene, frames: dict[str, np.ndarray], obj: str, below: str, tol: Tolerances) -> str | None:
+def _centred(
+    scene: Scene, frames: dict[str, np.ndarray], obj: str, below: str, tol: Tolerances
+) -> str | None:
     """A stacked object's centre within `stack` of the axis of the one below."""
     lower = frames[below]
     off = float(np.linalg.norm((lower[:3, :3].T @ (frames[obj][:3, 3] - lower[:3, 3]))[:2]))
     if off > tol.stack:
-        return f"{obj} is {off * 1e3:.1f} mm off the axis of {below} (stack tolerance {tol.stack * 1e3:.1f} mm)"
+        return f"{obj} is {off * 1e3:.1f} mm off the axis of {below} " \
+            f"(stack tolerance {tol.stack * 1e3:.1f} mm)"
     return None
 
 
@@ -103,7 +110,8 @@ def _inside(scene: Scene, frames: dict[str, np.ndarray], obj: str, decl: Support
     frame = np.eye(4) if decl.body is None else frames.get(decl.body, scene.body(decl.body).pose)
     local = np.linalg.inv(frame) @ frames[obj]
     corners = body.footprint() @ local[:2, :2].T + local[:2, 3]
-    lo, hi = np.array(decl.region[:2]) - tol.touch, np.array(decl.region[2:]) + tol.touch  # type: ignore[index]
+    assert decl.region is not None  # rests_on's check: supports with a region only
+    lo, hi = np.array(decl.region[:2]) - tol.touch, np.array(decl.region[2:]) + tol.touch
     if (corners >= lo).all() and (corners <= hi).all():
         return None
     return f"{obj}'s footprint leaves region {decl.name}"
@@ -117,8 +125,8 @@ def floating(scene: Scene, support: Support, tol: Tolerances) -> str | None:
     if support.body is not None:
         top = scene.body(support.body).half_height()
         if abs(support.height - top) > tol.touch:
-            return (f"support {support.name} is declared at height {support.height:.3f} m in {support.body}'s "
-                    f"frame, but {support.body}'s top face is at {top:.3f} m: it floats")
+            return (f"support {support.name} is declared at height {support.height:.3f} m in "
+                    f"{support.body}'s frame, but {support.body}'s top face is at {top:.3f} m: it floats")
         return None
     x0, y0, x1, y1 = support.region
     centre = np.array([(x0 + x1) / 2, (y0 + y1) / 2])
