@@ -18,6 +18,14 @@ from dataclasses import dataclass
 
 from lgp.geometry.world import BodyRef, World
 from lgp.modes.modes import Mode, Switch
+from lgp.modes.tolerances import Tolerances
+
+#: the lower bound [m] of a pair that comes into contact (a held object and the bodies it is set
+#: down on, a hand and the object it grasps or releases): half the certificate's penetration
+#: tolerance below 0. At 0 such a row is active with no gradient along the contact (a box
+#: sliding on a face), which stalls IPOPT's barrier: measured on the blocked lab's path, 300
+#: iterations at the limit with the dual infeasibility stuck near 0.1
+CONTACT = -Tolerances.contact / 2
 from lgp.refinement.contacts import adjacent_switches, hand_free, hand_near
 
 
@@ -78,7 +86,7 @@ def _robot_pairs(
             for b in world.scene.objects:
                 if link in hand and (r, b.name) in held:
                     continue
-                kept = 0.0 if link in hand and (r, b.name) in near else margin
+                kept = CONTACT if link in hand and (r, b.name) in near else margin
                 pairs.append(Pair(link, ("object", b.name), kept, True))
         pairs += [Pair(a, b, 0.0, True) for a, b in world.self_pairs(r)]
         for r2 in names[names.index(r) + 1:]:
@@ -95,14 +103,14 @@ def _object_pairs(world: World, mode: Mode, margin: float, settle: set[str]) -> 
         for o in world.scene.obstacles:
             ref = ("obstacle", o.name)
             if ref != under:
-                held_margin = 0.0 if ref in supports else margin
-                pairs.append(Pair(("object", b), ref, held_margin if mode.is_held(b) else 0.0,
+                held_margin = CONTACT if ref in supports else margin
+                pairs.append(Pair(("object", b), ref, held_margin if mode.is_held(b) else CONTACT,
                                   mode.is_held(b), ref in supports))
         for c in objects[i + 1:]:
             if _rests_on(world, mode, b, c) or _rests_on(world, mode, c, b):
                 continue
             held = [x for x in (b, c) if mode.is_held(x)]
-            apart = margin if held and not set(held) & settle else 0.0
+            apart = margin if held and not set(held) & settle else CONTACT
             pairs.append(Pair(("object", b), ("object", c), apart, bool(held)))
     return pairs
 

@@ -7,7 +7,8 @@ so that
     at the grasp keyframe, so it moves rigidly with the hand; once released it stays put;
   - at every check point (path points and points between them) every pair of `pairs` keeps
     d ≥ margin, with signed distances from coal;
-  - joint limits hold.
+  - joint limits hold; at keyframe k, a robot the state puts at a named configuration
+    (`at(r, c)` ∈ s_k) has its joints fixed to it (its bounds).
 The only unknowns are joint values: object poses are expressions of the keyframes.
 """
 
@@ -28,10 +29,10 @@ from lgp.refinement.approach import approach_rows, approaches
 from lgp.refinement.callbacks import VectorFunction
 from lgp.refinement.contacts import gripped
 from lgp.refinement.distance_rows import DistanceRows, Offsets, Placement
-from lgp.refinement.keyframes import grip_width
+from lgp.refinement.keyframes import grip_width, pin_configurations
 from lgp.refinement.layout import CheckPoint, Layout
 from lgp.refinement.named_rows import Block, NamedRows, named_rows
-from lgp.refinement.pairs import Pair, segment_pairs
+from lgp.refinement.pairs import CONTACT, Pair, segment_pairs
 from lgp.refinement.program_parts import ObjectTrack, gripper_function
 from lgp.resources import checkpoint
 
@@ -93,8 +94,9 @@ class Program:
 
 #: distances beyond the largest margin plus this [m] are reported as that, without narrow phase
 DISTANCE_CAP = 0.2
-#: bodies allowed to touch (margin 0) keep this much between keyframes [m], so that the motion
-#: between check points cannot cut into them; at keyframes they may touch
+#: bodies allowed to touch (margin ≤ 0) keep this much between keyframes [m], so that the motion
+#: between check points cannot cut into them; at keyframes they may touch (down to
+#: lgp.refinement.pairs.CONTACT), and an object may slide on its support
 CONTACT_CLEARANCE = 0.002
 #: distance rows enter the program when within this of their margin at the warm start [m];
 #: after solving, rows left out are checked and the program re-solved with them if needed
@@ -283,10 +285,12 @@ def build_program(world: World, layout: Layout, modes: list[Mode], switches: lis
         lbg = np.concatenate([lbg, np.zeros(margins.size)])
         ubg = np.concatenate([ubg, np.full(margins.size, np.inf)])
     lbx, ubx = _bounds(world, layout, modes, switches)
+    clashes = pin_configurations(world, modes, layout.keyframes(), lbx.reshape(layout.points, b.nq),
+                                 ubx.reshape(layout.points, b.nq))  # at(r, c) ∈ s_k: the bounds fix q_r,k = c
     frames = ca.Function("frames", [b.x], b.object_frames())
     start = np.tile(world.q_start(), layout.points) if x0 is None else x0
     return Program(layout, b.nq, b.x, b.cost(), g, lbg, ubg, lbx, ubx, start, blocks, modes, switches,
-                   frames, b.tracks.objects, list(named.infeasible),
+                   frames, b.tracks.objects, list(named.infeasible) + clashes,
                    [fn], named, cols, approach, rows, cands, active, margins if idx.size else None)
 
 
@@ -321,7 +325,7 @@ def _active_pairs(b: _Builder, c: CheckPoint, cache: dict[tuple, list[Pair]]) ->
     per_segment = [{(p.a, p.b): p for p in _segment_pairs(b, c, j, cache)} for j in c.segments]
     common = set.intersection(*[set(d) for d in per_segment])
     at_keyframe = c.is_point and c.index % b.layout.steps == 0
-    active = {k: max(0.0 if at_keyframe or per_segment[0][k].slides else CONTACT_CLEARANCE,
+    active = {k: max(CONTACT if at_keyframe or per_segment[0][k].slides else CONTACT_CLEARANCE,
                      min(d[k].margin for d in per_segment)) for k in common if per_segment[0][k].moving}
     last = c.segments[-1]
     if c.is_point and c.index == b.layout.keyframe(last) and last > 0:
