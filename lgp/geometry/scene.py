@@ -92,7 +92,8 @@ class SceneOptions:
 
 @dataclass(frozen=True)
 class Scene:
-    """Everything geometric about one problem; names match the PDDL objects."""
+    """Everything geometric about one problem; names match the PDDL objects.
+    `configurations[robot][name]`: the scene's named joint vectors [rad or m] (`at` fluents)."""
 
     path: str
     robots: tuple[RobotSpec, ...]
@@ -100,6 +101,7 @@ class Scene:
     objects: tuple[Body, ...]
     supports: tuple[Support, ...]
     options: SceneOptions = SceneOptions()
+    configurations: dict[str, dict[str, tuple[float, ...]]] = field(default_factory=dict, compare=False)
 
     def body(self, name: str) -> Body:
         """The obstacle or movable object called `name`."""

@@ -3,8 +3,13 @@
 Schema `lgp-result/2` adds what an outside check needs (see tests/outside/recheck.py): per
 robot the files actually loaded, its tool frame, finger joints, hand links and block of q; per
 movable object the path intervals where it is held and where it rests; the supports, the
-tolerances and the solve options. Lengths in metres, poses `[x, y, z, qx, qy, qz, qw]`,
-path intervals `[from, to]` are inclusive path point indices.
+tolerances and the solve options; the scene's named configurations (`configurations`) and, per
+keyframe, the ones its state puts robots at (`trajectory.at`: `[[robot, configuration], ...]`,
+met within `tolerances.configuration`, max-norm). The solution and each candidate say which
+goal disjunct their skeleton meets (`goal_met`, PDDL text), and their `action_cost`
+(:action-costs) beside the path's `cost` (and, with the options, `ranking_cost`). Lengths in
+metres, poses `[x, y, z, qx, qy, qz, qw]`, path intervals `[from, to]` are inclusive path point
+indices.
 """
 
 from __future__ import annotations
@@ -20,7 +25,9 @@ import numpy as np
 from lgp.geometry.pose import matrix_to_se3, se3_to_xyzquat
 from lgp.geometry.robot import resolve_model_files, robots_share_dir
 from lgp.geometry.scene import RobotSpec
+from lgp.logic.strips import Goal
 from lgp.problem import Problem
+from lgp.search.anytime import ranking_cost
 from lgp.solver import Result, Solution
 
 SCHEMA = "lgp-result/2"
@@ -132,6 +139,13 @@ def _supports(problem: Problem) -> dict[str, Any]:
                      "height": s.height} for s in problem.scene.supports}
 
 
+def _configurations(problem: Problem) -> dict[str, dict[str, list[float]]]:
+    """The scene's named configurations: {robot: {name: joint values [rad or m]}}, the robot's
+    block of q (`q_slice`) in its joint order."""
+    return {robot: {name: [float(v) for v in values] for name, values in entries.items()}
+            for robot, entries in problem.scene.configurations.items()}
+
+
 def _tolerances(problem: Problem) -> dict[str, Any]:
     """The problem's tolerances [m] (its `tolerances` dataclass where it has one)."""
     tol = getattr(problem, "tolerances", None)
@@ -161,27 +175,42 @@ def _options(options: Any) -> dict[str, Any]:
     return {"seed": getattr(options, "seed", None), "options": json_safe(dataclasses.asdict(options))}
 
 
-def _candidate(sol: Solution) -> dict[str, Any]:
+def _candidate(sol: Solution, goal: Goal) -> dict[str, Any]:
     return {"skeleton": _skeleton(sol), "status": sol.status, "cost": _num(sol.cost), "reason": sol.reason,
-            "failed_action": sol.failed_action}
+            "failed_action": sol.failed_action} | _goal_and_costs(sol, goal)
+
+
+def _goal_and_costs(sol: Solution, goal: Goal, options: Any = None) -> dict[str, Any]:
+    """"goal_met": the goal disjunct the skeleton meets in s_T as PDDL ('(on b red)'; the first
+    that holds), "action_cost": Σ of its action costs (:action-costs) and, with `options`,
+    "ranking_cost": what certified skeletons were ranked by (path cost + action_cost_weight × it)."""
+    met = sol.skeleton.goal_met(goal)
+    out: dict[str, Any] = {"goal_met": met.pddl() if met is not None else None,
+                           "action_cost": sol.action_cost}
+    weight = getattr(options, "action_cost_weight", None)
+    if weight is not None:
+        out["ranking_cost"] = _num(ranking_cost(sol, weight))
+    return out
 
 
 def _num(x: float) -> float | None:
     return None if not np.isfinite(x) else float(x)
 
 
-def _solution(problem: Problem, result: Result, best: Solution) -> dict[str, Any]:
+def _solution(problem: Problem, result: Result, best: Solution, options: Any = None) -> dict[str, Any]:
     """The keys of a result with a trajectory."""
     traj = best.trajectory
     assert traj is not None
     return {"times": result.times | best.times,
             "skeleton": _skeleton(best), "cost": _num(best.cost),
+            **_goal_and_costs(best, problem.task.goal, options),
             "certified": bool(best.certificate and best.certificate.ok),
             "certificate": [vars(c) for c in best.certificate.checks] if best.certificate else [],
             "stages": {k: {"status": v.status, "iterations": v.iterations, "cost": v.cost,
                            "violation": v.violation, "time_s": v.time_s} for k, v in best.stages.items()},
             "joint_names": problem.world.joint_names(), "robots": _robots(problem),
-            "trajectory": {"t": traj.t.tolist(), "q": traj.q.round(9).tolist(), "keyframes": traj.keyframes},
+            "trajectory": {"t": traj.t.tolist(), "q": traj.q.round(9).tolist(), "keyframes": traj.keyframes,
+                           "at": [[list(pin) for pin in mode.at] for mode in traj.modes]},
             "objects": _objects(problem, best)}
 
 
@@ -190,14 +219,16 @@ def result_dict(problem: Problem, result: Result, options: Any = None) -> dict[s
     `lgp.SolveOptions`) adds "seed" and "options" when given."""
     out: dict[str, Any] = {"schema": SCHEMA, "problem": problem.name, "path": problem.path,
                            "status": result.status, "reason": result.reason, "times": result.times,
-                           "candidates": [_candidate(c) for c in result.candidates], "search": result.search,
-                           "supports": _supports(problem), "tolerances": _tolerances(problem)}
+                           "candidates": [_candidate(c, problem.task.goal) for c in result.candidates],
+                           "search": result.search,
+                           "supports": _supports(problem), "tolerances": _tolerances(problem),
+                           "configurations": _configurations(problem)}
     if options is not None:
         out |= _options(options)
     best = result.best
     if best is None or best.trajectory is None:
         return out | {"skeleton": None, "cost": None, "certified": False}
-    return out | _solution(problem, result, best)
+    return out | _solution(problem, result, best, options)
 
 
 def write_result(path: str | Path, data: dict[str, Any]) -> None:

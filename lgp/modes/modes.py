@@ -5,14 +5,18 @@ trajectory program and the certificate read the collision rules from here, so th
 what may touch: a held object never collides with the hand that holds it, a resting object
 never with its support, and a hand never with the object it approaches or leaves. A handover
 is a release by the giver and a grasp by the receiver at one keyframe, the object in the air.
+A `move` is no switch: no object changes mode; what its keyframe must satisfy is the state's
+`at(r, c)` fluents (robot r at the scene's configuration c), which each mode carries for the
+keyframe that starts it.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
 
 from lgp.logic.strips import Action, Atom, State
-from lgp.modes.declaration import Refinement
+from lgp.modes.declaration import FREE_MOTIONS, Refinement
 
 
 @dataclass(frozen=True)
@@ -43,11 +47,14 @@ class Switch:
 @dataclass(frozen=True)
 class Mode:
     """`held[b] = robot`, `resting[b] = support` (None: where the scene puts it),
-    `grasps[b]` = how a held object is held (a grasp kind of the declaration)."""
+    `grasps[b]` = how a held object is held (a grasp kind of the declaration); `at`: the
+    (robot, configuration) pairs the state of the keyframe that starts this mode puts robots at
+    (its `at(r, c)` fluents: robot r's joints equal the scene's configuration c there)."""
 
     held: tuple[tuple[str, str], ...]
     resting: tuple[tuple[str, str | None], ...]
     grasps: tuple[tuple[str, str], ...] = ()
+    at: tuple[tuple[str, str], ...] = ()
 
     def grasp(self, obj: str) -> str:
         return dict(self.grasps).get(obj, "point")
@@ -64,10 +71,11 @@ class Mode:
 
 def ground_switch(refinement: Refinement, action: Action, params: tuple[str, ...],
                   default_robot: str) -> Switch | None:
-    """The switch `action` makes (None if its schema declares none); `params` are the schema's
-    parameter names, matched to `action.args` by position."""
+    """The switch `action` makes (None if its schema declares none, or a `move`, which changes
+    no object's mode); `params` are the schema's parameter names, matched to `action.args` by
+    position."""
     decl = refinement.switches.get(action.name)
-    if decl is None:
+    if decl is None or decl.kind in FREE_MOTIONS or decl.object is None:
         return None
     value = dict(zip(params, action.args))
     robot = value[decl.robot] if decl.robot else default_robot
@@ -113,9 +121,30 @@ def next_mode(mode: Mode, switch: Switch | None) -> Mode:
                 tuple(sorted(grasps.items())))
 
 
-def mode_sequence(m0: Mode, switches: list[Switch | None]) -> list[Mode]:
-    """m_0 .. m_T."""
+def mode_sequence(m0: Mode, switches: list[Switch | None],
+                  at: Sequence[tuple[tuple[str, str], ...]] | None = None) -> list[Mode]:
+    """m_0 .. m_T; `at[k]`: the configurations s_k puts robots at (`keyframe_configurations`)."""
     modes = [m0]
     for sw in switches:
         modes.append(next_mode(modes[-1], sw))
+    if at is not None:
+        modes = [replace(m, at=pins) for m, pins in zip(modes, at)]
     return modes
+
+
+def configurations_of(refinement: Refinement, state: State,
+                      default_robot: str) -> tuple[tuple[str, str], ...]:
+    """(robot, configuration) of every `at` fluent of `state`, sorted (a one-robot `at(c)`
+    names `default_robot`)."""
+    out = set()
+    for atom in state:
+        role = fluent_roles(refinement, atom)
+        if role.get("meaning") == "at":
+            out.add((role.get("robot", default_robot), role["configuration"]))
+    return tuple(sorted(out))
+
+
+def keyframe_configurations(refinement: Refinement, states: Sequence[State],
+                            default_robot: str) -> list[tuple[tuple[str, str], ...]]:
+    """Per keyframe k, the configurations s_k puts robots at (for `mode_sequence`)."""
+    return [configurations_of(refinement, s, default_robot) for s in states]

@@ -23,7 +23,9 @@ class Tolerances:
     stack: how far a stacked object's centre may lie off the axis of the one below [m];
     tilt: how far a resting object may lean from its support's normal [rad];
     margin: the clearance the program keeps between robots and obstacles [m] (the scene's);
-    joint: how far past a joint limit a value may be [rad or m]."""
+    joint: how far past a joint limit a value may be [rad or m];
+    configuration: how far a robot's joints may be from a named configuration it is `at`
+    [rad or m, max-norm] (refinement.yaml's `configuration_tolerance`)."""
 
     contact: float = 5e-4
     touch: float = 1e-3
@@ -31,3 +33,4 @@ class Tolerances:
     tilt: float = float(np.deg2rad(1.0))
     margin: float = 0.02
     joint: float = 1e-6
+    configuration: float = 1e-3

@@ -17,7 +17,7 @@ from lgp.geometry.scene import Scene
 from lgp.geometry.world import World
 from lgp.logic.strips import Task
 from lgp.modes.declaration import Refinement
-from lgp.modes.modes import Mode, Switch, ground_switch, initial_mode, mode_sequence
+from lgp.modes.modes import Mode, Switch, ground_switch, initial_mode, keyframe_configurations, mode_sequence
 from lgp.modes.tolerances import Tolerances
 from lgp.problem.yaml_file import YamlDoc
 
@@ -66,7 +66,8 @@ class Problem:
     @cached_property
     def tolerances(self) -> Tolerances:
         """Every tolerance of this problem: the scene's margin, the declaration's stack tolerance."""
-        return Tolerances(margin=self.scene.options.margin, stack=self.refinement.stack_tolerance)
+        return Tolerances(margin=self.scene.options.margin, stack=self.refinement.stack_tolerance,
+                          configuration=self.refinement.configuration_tolerance)
 
     def goal_reachable(self) -> bool:
         from lgp.logic.skeletons import goal_reachable
@@ -78,14 +79,29 @@ class Problem:
         robot = self.scene.robots[0].name
         switches = [ground_switch(self.refinement, a, self.params[a.name], robot) for a in skeleton.actions]
         m0 = initial_mode(self.refinement, self.task.init, [b.name for b in self.scene.objects])
-        return switches, mode_sequence(m0, switches)
+        at = keyframe_configurations(self.refinement, skeleton.states, robot)  # s_k's at(r, c) fluents
+        return switches, mode_sequence(m0, switches, at)
+
+
+def resolve_problem(path: str | Path) -> tuple[Path, bool]:
+    """The problem `path` names, and whether it is bundled: the file or folder itself when it
+    exists, else, for a bare name (`panda_tower3`), the bundled problem of that name."""
+    from lgp import bundled
+
+    p = Path(path)
+    if p.exists():
+        return p, False
+    folder = bundled.problem_folder(str(path))
+    if folder is not None:
+        return folder, True
+    hint = f" (bundled problems: {', '.join(bundled.problem_names())})" if bundled.is_name(str(path)) else ""
+    raise InputError(p, f"no such file or folder{hint}")
 
 
 def problem_files(path: str | Path) -> dict[str, Path]:
-    """The problem and scene files of a problem given as its folder or its problem .pddl file."""
-    p = Path(path)
-    if not p.exists():
-        raise InputError(p, "no such file or folder")
+    """The problem and scene files of a problem given as its folder, its problem .pddl file or
+    the name of a bundled problem."""
+    p, _ = resolve_problem(path)
     if not p.is_dir() and (not p.is_file() or p.suffix.lower() != ".pddl"):
         raise InputError(p, "not a problem: give a problem folder (with problem.pddl and scene.yaml) "
                             "or its problem .pddl file")
@@ -97,14 +113,48 @@ def problem_files(path: str | Path) -> dict[str, Path]:
     return files
 
 
+def domain_folder(doc: YamlDoc) -> Path:
+    """The folder of the domain (domain.pddl, refinement.yaml) the scene's `domain` key names:
+    a path relative to the scene (default `.`, the scene's folder); or a bare name (`blocks`),
+    looked up, when no such folder is beside the scene, in a `domains/` folder beside the
+    problem's (the layout of models/), then among the bundled domains, so that a problem folder
+    copied anywhere keeps its domain."""
+    from lgp import bundled
+    from lgp.problem.values import name
+
+    value = name(doc, doc.data.get("domain", "."), "the domain's folder or a bundled domain's name", "domain")
+    here = Path(doc.path).parent
+    candidates = [here / value]
+    if bundled.is_name(value):
+        candidates.append(here.parent / "domains" / value)
+        candidates += [f for f in [bundled.domain_folder(value)] if f is not None]
+    for folder in candidates:
+        if folder.is_dir():
+            return folder
+    raise doc.error(_missing_domain(value, candidates[0], bundled.domain_names()), "domain")
+
+
+def _missing_domain(value: str, folder: Path, names: list[str]) -> str:
+    """Why the domain `value` (looked for first as `folder`) was not found, with the bundled
+    domains' names, and the one it meant when a path ends in one (`../domains/blocks`); the
+    error's key prefix says `domain: `."""
+    listed = f"bundled domains: {', '.join(names)}"
+    meant = Path(value).name
+    if meant in names and meant != value:
+        return f"{value} not found; {listed}; write `domain: {meant}`"
+    return (f"{value} not found (no folder {folder}); {listed}: name one, or give the folder of "
+            "domain.pddl and refinement.yaml relative to the scene")
+
+
 def load(path: str | Path) -> Problem:
     """Read and cross-check a problem; bad input raises InputError naming file and line."""
     from lgp.logic.pddl_reader import load_task_and_domain
     from lgp.problem.consistency import check_names
     from lgp.problem.refinement_file import read_refinement
-    from lgp.problem.scene_file import domain_folder, read_scene
+    from lgp.problem.scene_file import check_configuration_limits, read_scene
 
-    files = problem_files(path)
+    given, is_bundled = resolve_problem(path)
+    files = problem_files(given)
     scene, doc = read_scene(files["scene"])
     domain_dir = domain_folder(doc)
     files["domain"] = domain_dir / "domain.pddl"
@@ -119,9 +169,11 @@ def load(path: str | Path) -> Problem:
     bodies = {b.name: doc.line("objects", b.name) for b in scene.objects}
     bodies |= {r.name: doc.line("robots", r.name, "start") for r in scene.robots}  # else the robot's line
     bodies |= {b.name: doc.line("obstacles", b.name) for b in scene.obstacles}
-    problem = Problem(name, str(path), task, scene, refinement, params, {k: str(v) for k, v in files.items()},
+    shown = f"bundled: {given}" if is_bundled else str(path)
+    problem = Problem(name, shown, task, scene, refinement, params, {k: str(v) for k, v in files.items()},
                       lines, bodies)
     check_start_limits(problem.world, doc)  # the robots are built here: a bad URDF is bad input of load
+    check_configuration_limits(problem.world, doc)
     return problem
 
 

@@ -8,6 +8,8 @@ from typing import Any
 from lgp.input_files import MAX_TOLERANCE
 from lgp.modes.declaration import (
     APPROACH,
+    CONFIGURATION_TOLERANCE,
+    FREE_MOTIONS,
     GRASP_KINDS,
     MEANINGS,
     PLACEMENT_KINDS,
@@ -20,7 +22,7 @@ from lgp.problem.values import known_keys, number
 from lgp.problem.yaml_file import YamlDoc, shown
 
 #: every key of the file
-TOP_KEYS = ("actions", "fluents", "stack_tolerance", "approach")
+TOP_KEYS = ("actions", "fluents", "symbolic", "stack_tolerance", "configuration_tolerance", "approach")
 #: every key a fluent entry may have (an entry may also be the meaning alone)
 FLUENT_KEYS = ("meaning", "args")
 ROLE_KEYS = ("robot", "to", "object", "support")
@@ -32,7 +34,10 @@ REQUIRED_ROLES: dict[str, dict[str, str]] = {
     "release": {"object": "the object released", "support": "where the object is placed"},
     "handover": {"object": "the object handed over", "robot": "the robot giving it",
                  "to": "the robot receiving it"},
+    "move": {"robot": "the robot that moves"},
 }
+#: the only keys of a free motion's entry (it changes no object's mode)
+MOVE_KEYS = ("switch", "robot")
 
 
 def read_refinement(path: str | Path, params: dict[str, tuple[str, ...]],
@@ -46,8 +51,36 @@ def read_refinement(path: str | Path, params: dict[str, tuple[str, ...]],
         raise doc.error("'actions' and 'fluents' must be mappings")
     switches = {str(n): _switch(doc, str(n), e, params) for n, e in actions.items()}
     decls = {str(p): _fluent(doc, str(p), e, arity) for p, e in fluents.items()}
+    symbolic = _symbolic(doc, arity, decls)
     tol = _length(doc, doc.data.get("stack_tolerance", 0.005), "stack_tolerance")
-    return Refinement(switches, decls, tol, _approach(doc))
+    conf_tol = number(doc, doc.data.get("configuration_tolerance", CONFIGURATION_TOLERANCE),
+                      "configuration_tolerance", lo=0.0, hi=MAX_TOLERANCE, unit="rad or m", lo_open=True)
+    return Refinement(switches, decls, tol, _approach(doc), symbolic, conf_tol)
+
+
+def _symbolic(doc: YamlDoc, arity: dict[str, int], decls: dict[str, FluentDecl]) -> tuple[str, ...]:
+    """`symbolic: [p, ...]`: the predicates declared symbolic-only (no geometric meaning, on
+    purpose). Every predicate of the domain has a meaning or is listed here: one left out is
+    refused, so that a forgotten meaning is not silently left unchecked by the certificate."""
+    given = doc.data.get("symbolic") or []
+    if not isinstance(given, list) or not all(isinstance(p, str) for p in given):
+        boolean = isinstance(given, list) and any(isinstance(p, bool) for p in given)
+        hint = " (YAML reads unquoted on/off/yes/no as booleans: quote the name)" if boolean else ""
+        raise doc.error(f"expected a list of predicate names, got {shown(given)}{hint}", "symbolic")
+    for i, predicate in enumerate(given):
+        if predicate not in arity:
+            raise doc.error(f"the domain has no predicate {predicate!r} "
+                            f"(predicates: {', '.join(sorted(arity))})", "symbolic", i)
+        if predicate in decls:
+            raise doc.error(f"{predicate} has a meaning under 'fluents': it cannot be symbolic-only too",
+                            "symbolic", i)
+    missing = sorted(set(arity) - set(decls) - set(given))
+    if missing:
+        where = next((k for k in ("symbolic", "fluents") if k in doc.data), None)
+        raise doc.error(f"predicate {missing[0]} has no geometric meaning: give it one under 'fluents' "
+                        f"({', '.join(MEANINGS)}) or list it under 'symbolic' (symbolic-only)",
+                        *([where] if where else []))
+    return tuple(given)
 
 
 def _length(doc: YamlDoc, value: Any, *keys: str) -> float:
@@ -76,9 +109,11 @@ def _switch(doc: YamlDoc, name: str, entry: Any, params: dict[str, tuple[str, ..
         raise doc.error("expected a mapping with 'switch', 'object', ...", *keys)
     kind = entry.get("switch")
     _one_of(doc, kind, SWITCH_KINDS, *keys, "switch")
-    unknown = sorted(str(k) for k in entry if k not in SWITCH_KEYS)
+    allowed = MOVE_KEYS if kind in FREE_MOTIONS else SWITCH_KEYS
+    unknown = sorted(str(k) for k in entry if k not in allowed)
     if unknown:
-        raise doc.error(f"unknown key {shown(unknown[0])} (keys: {', '.join(SWITCH_KEYS)})",
+        why = " (a move changes no object's mode)" if kind in FREE_MOTIONS else ""
+        raise doc.error(f"unknown key {shown(unknown[0])} (keys: {', '.join(allowed)}){why}",
                         *keys, unknown[0])
     for role in ROLE_KEYS:
         if role in entry and entry[role] not in params[name]:
@@ -93,7 +128,7 @@ def _switch(doc: YamlDoc, name: str, entry: Any, params: dict[str, tuple[str, ..
     placement = entry.get("placement", "region")
     _one_of(doc, grasp, GRASP_KINDS, *keys, "grasp")
     _one_of(doc, placement, PLACEMENT_KINDS, *keys, "placement")
-    return SwitchDecl(name, str(kind), entry["object"], entry.get("robot"), entry.get("support"),
+    return SwitchDecl(name, str(kind), entry.get("object"), entry.get("robot"), entry.get("support"),
                       str(grasp), str(placement), entry.get("to"))
 
 

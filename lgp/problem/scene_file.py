@@ -14,8 +14,9 @@ import numpy as np
 
 from lgp.errors import InputError
 from lgp.geometry.pose import se3_to_matrix, xyzquat_to_se3
-from lgp.geometry.robot import KNOWN_ROBOTS
+from lgp.geometry.robot import KNOWN_ROBOTS, with_known_defaults
 from lgp.geometry.scene import SHAPE_KINDS, Body, RobotSpec, Scene, SceneOptions, Support
+from lgp.geometry.world import World
 from lgp.input_files import (
     MAX_BODIES,
     MAX_LENGTH,
@@ -26,11 +27,12 @@ from lgp.input_files import (
     MAX_TOLERANCE,
     regular_file,
 )
+from lgp.modes.tolerances import Tolerances
 from lgp.problem.values import integer, known_keys, mapping, name, names, number, numbers
 from lgp.problem.yaml_file import YamlDoc, shown
 
 SHAPE_SIZES = {"box": 3, "sphere": 1, "cylinder": 2, "capsule": 2}
-TOP_KEYS = ("domain", "robots", "obstacles", "objects", "supports", "options")
+TOP_KEYS = ("domain", "robots", "obstacles", "objects", "supports", "configurations", "options")
 BODY_KEYS = ("shape", "size", "pose")
 SUPPORT_KEYS = ("region", "height", "body")
 ROBOT_KEYS = ("model", "urdf", "srdf", "base", "start", "gripper", "fingers", "hand", "tool", "grasp_depth")
@@ -40,6 +42,8 @@ OPTION_KEYS = ("margin", "steps", "substeps")
 SECTION_CAPS = {"robots": MAX_ROBOTS, "obstacles": MAX_BODIES, "objects": MAX_BODIES,
                 "supports": MAX_SUPPORTS}
 JOINT_VALUE = 1e3  # |start value| at most [rad or m]; the model's limits are checked once it is built
+#: most named configurations per robot
+MAX_CONFIGURATIONS = 1000
 
 
 def read_scene(path: str | Path) -> tuple[Scene, YamlDoc]:
@@ -51,7 +55,8 @@ def read_scene(path: str | Path) -> tuple[Scene, YamlDoc]:
     objects = tuple(_body(doc, "objects", n, s) for n, s in _section(doc, "objects").items())
     supports = tuple(_support(doc, n, s) for n, s in _section(doc, "supports").items())
     _unique_names(doc)
-    return Scene(doc.path, robots, obstacles, objects, supports, _options(doc)), doc
+    configurations = _configurations(doc, {r.name for r in robots})
+    return Scene(doc.path, robots, obstacles, objects, supports, _options(doc), configurations), doc
 
 
 def domain_folder(doc: YamlDoc) -> Path:
@@ -164,8 +169,9 @@ def _robot(doc: YamlDoc, robot_name: str, entry: dict) -> RobotSpec:
         depth = number(doc, depth, *keys, "grasp_depth", lo=0.0, hi=MAX_TOLERANCE)
     fingers = names(doc, entry["fingers"], "finger joints", *keys, "fingers") if "fingers" in entry else ()
     hand = names(doc, entry["hand"], "hand links", *keys, "hand") if "hand" in entry else None
-    return RobotSpec(robot_name, str(model or urdf), urdf, srdf, base, _start(doc, entry.get("start"), keys),
+    spec = RobotSpec(robot_name, str(model or urdf), urdf, srdf, base, _start(doc, entry.get("start"), keys),
                      gripper, fingers, hand, parent, tool, depth)
+    return with_known_defaults(spec)  # a known robot's own tool frame and grasp depth
 
 
 def _model_files(doc: YamlDoc, entry: dict,
@@ -221,6 +227,62 @@ def _start(doc: YamlDoc, start: Any, keys: tuple[str, ...]) -> tuple[float, ...]
                         f"got {shown(start)}", *keys, "start")
     return tuple(numbers(doc, start, (len(start),), *keys, "start", lo=-JOINT_VALUE, hi=JOINT_VALUE,
                          unit="rad or m", what="joint values"))
+
+
+def _configurations(doc: YamlDoc, robots: set[str]) -> dict[str, dict[str, tuple[float, ...]]]:
+    """`configurations: {ROBOT: {NAME: [joint values]}}` [rad or m]: named configurations of the
+    scene's robots (what an `at(r, c)` fluent means); their lengths and limits are checked once
+    the robots are built (`check_configuration_limits`)."""
+    section = mapping(doc, doc.data.get("configurations") or {}, "robot names to their configurations",
+                      "configurations")
+    out: dict[str, dict[str, tuple[float, ...]]] = {}
+    for robot, entries in section.items():
+        if robot not in robots:
+            known = ", ".join(sorted(robots))
+            raise doc.error(f"no robot {shown(robot)} in the scene's robots ({known})", "configurations",
+                            str(robot))
+        entries = mapping(doc, entries, "configuration names to joint values", "configurations", robot)
+        if len(entries) > MAX_CONFIGURATIONS:
+            raise doc.error(f"{len(entries)} configurations; lgp takes at most {MAX_CONFIGURATIONS}",
+                            "configurations", robot)
+        out[robot] = {_configuration_name(doc, robot, n): _joint_values(doc, v, "configurations", robot, n)
+                      for n, v in entries.items()}
+    return out
+
+
+def _configuration_name(doc: YamlDoc, robot: str, value: Any) -> str:
+    if not isinstance(value, str) or not value:
+        hint = " (YAML reads unquoted on/off/yes/no as booleans: quote it)" if isinstance(value, bool) else ""
+        raise doc.error(f"configuration name {shown(value)} is not a name{hint}", "configurations", robot)
+    return value
+
+
+def _joint_values(doc: YamlDoc, value: Any, *keys: str) -> tuple[float, ...]:
+    """A non-empty list of finite joint values [rad or m]."""
+    if not isinstance(value, list) or not value:
+        raise doc.error(f"expected a list of joint values [rad or m], got {shown(value)}", *keys)
+    return tuple(numbers(doc, value, (len(value),), *keys, lo=-JOINT_VALUE, hi=JOINT_VALUE,
+                         unit="rad or m", what="joint values"))
+
+
+def check_configuration_limits(world: World, doc: YamlDoc) -> None:
+    """Each named configuration has its robot's nq values, each within its joint limits (up to
+    the joint tolerance); else an InputError at the configuration's line."""
+    tol = Tolerances().joint
+    for robot_name, entries in world.scene.configurations.items():
+        robot = world.robots[robot_name]
+        joints = robot.joint_names()
+        for conf, values in entries.items():
+            keys = ("configurations", robot_name, conf)
+            if len(values) != robot.nq:
+                raise doc.error(f"{len(values)} values; {robot_name} has {robot.nq} joints "
+                                f"({', '.join(joints)})", *keys)
+            q = np.array(values)
+            outside = np.flatnonzero((q < robot.lower - tol) | (q > robot.upper + tol))
+            if outside.size:
+                i = int(outside[0])
+                raise doc.error(f"{joints[i]} = {q[i]:g} is outside its limits "
+                                f"[{robot.lower[i]:.4g}, {robot.upper[i]:.4g}]", *keys, i)
 
 
 def _options(doc: YamlDoc) -> SceneOptions:

@@ -1,7 +1,10 @@
-"""The refinement sets R(s_k) at keyframes: grasp and placement constraints (seed §4).
+"""The refinement sets R(s_k) at keyframes: grasp and placement constraints (seed §4), and
+the named configurations the state puts robots at.
 
-Each function returns named constraint rows `(name, expr, lb, ub)` on casadi expressions of
-the keyframe's gripper pose and object poses (pose = (R 3x3, p 3x1), world frame, [m]).
+Each grasp or placement function returns named constraint rows `(name, expr, lb, ub)` on
+casadi expressions of the keyframe's gripper pose and object poses (pose = (R 3x3, p 3x1),
+world frame, [m]); a configuration (`at(r, c)` ∈ s_k) fixes the robot's joints at keyframe k
+through the bounds of the decision variables (`pin_configurations`).
 """
 
 from __future__ import annotations
@@ -14,6 +17,8 @@ import numpy as np
 
 from lgp.geometry.pose import Pose, compose
 from lgp.geometry.scene import Body, Scene
+from lgp.geometry.world import World
+from lgp.modes.modes import Mode
 
 Rows = list[tuple[str, Any, np.ndarray, np.ndarray]]
 
@@ -154,3 +159,33 @@ def placement_rows(name: str, kind: str, obj: Body, obj_pose: Pose, frame: Pose,
     lo, hi = np.array(surf.region[:2]), np.array(surf.region[2:])
     rows.append((f"{name}.inside", ca.vertcat(*corners), np.tile(lo, 4), np.tile(hi, 4)))
     return rows
+
+
+#: how far [rad or m] a configuration may lie outside the bounds a joint already has at its
+#: keyframe (the joint limits, a finger the mode holds open or closed) and still be met there
+PIN_SLACK = 1e-6
+
+
+def pin_configurations(world: World, modes: list[Mode], keyframes: list[int], lbx: np.ndarray,
+                       ubx: np.ndarray) -> list[str]:
+    """R(s_k) of the `at(r, c)` fluents: robot r's joints at keyframe k (path point
+    `keyframes[k]`, k ≥ 1; q_0 is the start, which the start check holds to s_0) equal the
+    scene's configuration c, set as equal bounds in `lbx`, `ubx` (points × nq, changed in place:
+    the program aims at c exactly, the certificate accepts `configuration_tolerance`). Returns
+    why a configuration cannot be met where the bounds already fix a joint otherwise (a finger
+    closed on an object, another configuration at the same keyframe), one message per clash."""
+    clashes = []
+    for k in range(1, len(keyframes)):
+        i = keyframes[k]
+        for robot, conf in modes[k].at:
+            c, sl = np.asarray(world.scene.configurations[robot][conf], dtype=float), world.q_slices[robot]
+            lo, hi = lbx[i, sl], ubx[i, sl]
+            off = np.flatnonzero((c < lo - PIN_SLACK) | (c > hi + PIN_SLACK))
+            if off.size:
+                j = int(off[0])
+                name = world.robots[robot].joint_names()[j]
+                clashes.append(f"k{k}.at({robot},{conf}): {name} must be {c[j]:.6g} there, but is held "
+                               f"in [{lo[j]:.6g}, {hi[j]:.6g}] at that keyframe")
+                continue
+            lbx[i, sl] = ubx[i, sl] = np.clip(c, lo, hi)
+    return clashes

@@ -14,12 +14,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from lgp.geometry.world import World
-from lgp.logic.strips import State
+from lgp.logic.strips import Condition, State
 from lgp.modes.declaration import Refinement
 from lgp.modes.modes import Switch
 from lgp.modes.tolerances import Tolerances
 from lgp.modes.trajectory import Trajectory
-from lgp.verify.abstraction import fluent_problem
+from lgp.verify.abstraction import fluent_problem, goal_problem
 from lgp.verify.grips import grip_problem
 from lgp.verify.motion import limits_ok, modes_ok, sweep
 from lgp.verify.poser import Poser
@@ -54,6 +54,13 @@ class Certificate:
     def summary(self) -> str:
         bad = self.failures()
         return "holds" if not bad else "fails: " + "; ".join(f"{c.name}: {c.detail}" for c in bad)
+
+
+def default_tolerances(world: World, refinement: Refinement) -> Tolerances:
+    """The tolerances of a problem when none are given: the scene's margin, the declaration's
+    stack and configuration tolerances."""
+    return Tolerances(margin=world.scene.options.margin, stack=refinement.stack_tolerance,
+                      configuration=refinement.configuration_tolerance)
 
 
 def keyframe_fluents(world: World, refinement: Refinement, traj: Trajectory, states: list[State],
@@ -101,15 +108,32 @@ def collisions(world: World, traj: Trajectory, switches: list[Switch | None], to
     return Check("collisions", sw.ok, detail, sw.at, max(0.0, -sw.worst))
 
 
+def goal_met(world: World, refinement: Refinement, traj: Trajectory, states: list[State], goal: Condition,
+             tol: Tolerances) -> Check:
+    """The goal disjunct the skeleton claims holds at the last keyframe (lgp.verify.abstraction)."""
+    k, i = len(states) - 1, traj.keyframes[-1]
+    poser = Poser(world)
+    poser.update(traj.q[i])
+    why = goal_problem(world, refinement, traj.modes[k], poser, traj.q[i], traj.frames_at(i), goal,
+                       states[-1], tol)
+    if why is not None:
+        return Check("goal", False, f"keyframe {k} (point {i}): {why}")
+    return Check("goal", True, f"the goal disjunct {goal.pddl()} holds at the last keyframe")
+
+
 def certify(world: World, refinement: Refinement, traj: Trajectory, states: list[State],
-            switches: list[Switch | None], tol: Tolerances | None = None) -> Certificate:
-    """Run every check on a trajectory whose keyframes should realise `states`."""
-    tol = tol or Tolerances(margin=world.scene.options.margin, stack=refinement.stack_tolerance)
+            switches: list[Switch | None], tol: Tolerances | None = None,
+            goal: Condition | None = None) -> Certificate:
+    """Run every check on a trajectory whose keyframes should realise `states` (and, given the
+    goal disjunct the skeleton claims, `goal`, that it holds at the last keyframe)."""
+    tol = tol or default_tolerances(world, refinement)
     form = well_formed(world, traj, states)
     if form:
         return Certificate((Check("well-formed", False, form),))
     checks = [Check("well-formed", True, "finite values, starting at the scene's start"),
               keyframe_fluents(world, refinement, traj, states, tol)]
+    if goal is not None:
+        checks.append(goal_met(world, refinement, traj, states, goal, tol))
     if any(sw is not None and sw.kind == "handover" for sw in switches):
         checks.append(handover_grasps(world, traj, switches, tol))
     checks.append(Check("modes", *modes_ok(world, traj)))
@@ -124,7 +148,7 @@ def check_start(world: World, refinement: Refinement, traj: Trajectory, s0: Stat
     keep apart already touch. `traj` holds the start alone (one point, mode m_0)."""
     from lgp.verify.motion import start_distances
 
-    tol = tol or Tolerances(margin=world.scene.options.margin, stack=refinement.stack_tolerance)
+    tol = tol or default_tolerances(world, refinement)
     problems = []
     fl = keyframe_fluents(world, refinement, traj, [s0], tol)
     if not fl.ok:

@@ -15,6 +15,8 @@ from pathlib import Path
 
 from badinput_helpers import domain_files
 
+from lgp.bundled import domain_names
+
 LAUGHS = "".join(f"{c}: &{c} [{', '.join([f'*{p}'] * 9)}]\n" for p, c in zip("abcdefgh", "bcdefghi"))
 LAUGHS = 'a: &a ["lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol"]\n' + LAUGHS
 MiB = 1024 * 1024
@@ -159,7 +161,7 @@ NO_LINKS = '<?xml version="1.0"?>\n<robot name="x"></robot>\n'
 NOT_A_PROBLEM = ("not a problem: give a problem folder (with problem.pddl and scene.yaml) "
                  "or its problem .pddl file")
 ROBOT_KEYS = "model, urdf, srdf, base, start, gripper, fingers, hand, tool, grasp_depth"
-REFINEMENT_KEYS = "actions, fluents, stack_tolerance, approach"
+REFINEMENT_KEYS = "actions, fluents, symbolic, stack_tolerance, configuration_tolerance, approach"
 FINITE = "expected finite numbers in [-1000, 1000]"
 
 CASES: list[Case] = [
@@ -303,7 +305,9 @@ CASES: list[Case] = [
     Case("name-used-twice", "seed_lab", in_scene("  box: {shape: box", "  disc: {shape: box"),
          scene, 14, "objects.disc: the name is already used in obstacles"),
     Case("domain-folder-missing", "seed_lab", appended(scene, "domain: ../nowhere\n"),
-         scene, 19, "domain: domain folder {folder}/../nowhere not found"),
+         scene, 19, "domain: ../nowhere not found (no folder {folder}/../nowhere); bundled domains: "
+                    + ", ".join(domain_names()) + ": name one, or give the folder of domain.pddl and "
+                    "refinement.yaml relative to the scene"),
     Case("height-without-region", "seed_lab",
          in_scene("supports:\n", "supports:\n  top: {body: disc, height: 0.1}\n"),
          scene, 16, "supports.top.height: a 'height' needs a 'region' (a body's top face has its own "

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from lgp.modes.modes import Mode
 from lgp.refinement.contacts import gripped, hand_free, hand_near
-from lgp.refinement.pairs import segment_pairs
+from lgp.refinement.pairs import CONTACT, segment_pairs
 
 
 def test_switches_of_the_skeleton(handover) -> None:  # type: ignore[no-untyped-def]
@@ -65,8 +65,9 @@ def test_robots_keep_the_margin_from_each_other(handover) -> None:  # type: igno
 
 
 def test_hands_may_touch_the_box_only_where_free(handover) -> None:  # type: ignore[no-untyped-def]
-    """The hand pairs are absent exactly where the hand holds the box, at margin 0 on the
-    switching steps, at the scene's margin elsewhere; the arm keeps the margin throughout."""
+    """The hand pairs are absent exactly where the hand holds the box, at the contact bound
+    (−0.25 mm, lgp.refinement.pairs.CONTACT) on the switching steps, at the scene's margin
+    elsewhere; the arm keeps the margin throughout."""
     problem, _, switches, modes = handover
     world = problem.world
     for j in range(len(modes)):
@@ -77,7 +78,7 @@ def test_hands_may_touch_the_box_only_where_free(handover) -> None:  # type: ign
             for r in ("a", "b"):
                 hand_pairs = {(link, ("object", "b1")) for link in world.hand(r)}
                 assert hand_pairs.isdisjoint(pairs) == ((r, "b1") in hand_free(switches, modes, j)), (j, r)
-                want = 0.0 if (r, "b1") in near else 0.01
+                want = CONTACT if (r, "b1") in near else 0.01
                 assert all(pairs[k] == want for k in hand_pairs if k in pairs), (j, r)
                 arm = {(link, ("object", "b1")) for link in world.links(r)} - hand_pairs
                 assert all(pairs[k] == 0.01 for k in arm)

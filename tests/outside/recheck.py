@@ -12,7 +12,9 @@ swept densely and every claim of the result is checked against plain geometry:
    stays where it is;
 3. grip: fingers closed on a held box are exactly as far apart as the box is wide across
    them; a suction tool touches the box surface; a `point` grasp's gripper frame origin lies
-   inside the box (within `POSE_TOL` of it).
+   inside the box (within `POSE_TOL` of it);
+4. configurations: at every keyframe, each robot the result says is at a named configuration
+   (`trajectory.at`) has its joints there within `tolerances.configuration` of it (max-norm).
 
     python tests/outside/recheck.py result.json      # prints the problems, exit 1 if any
 
@@ -43,6 +45,8 @@ GJK_TOL = 1e-9
 ENCLOSING_GRASPS = ("point",)
 #: EPA tolerances [m] retried when EPA fails (coal then returns -DBL_MAX, rare, near cylinders)
 EPA_FALLBACK = (1e-6, 1e-4)
+#: how far [rad or m, max-norm] joints may be from a configuration, when the result gives none
+CONFIGURATION_TOL = 1e-3
 
 
 # ---------------------------------------------------------------- geometry of primitives
@@ -508,6 +512,34 @@ def check_grips(world: World) -> list[str]:
     return out
 
 
+# ---------------------------------------------------------------- 4. configurations
+
+
+def check_configurations(world: World) -> list[str]:
+    """At keyframe k, every `[robot, configuration]` of `trajectory.at[k]` holds: the robot's
+    block of q is within the configuration tolerance of the named joint values."""
+    traj, named = world.data["trajectory"], world.data.get("configurations") or {}
+    tol = (world.data.get("tolerances") or {}).get("configuration") or CONFIGURATION_TOL
+    out = []
+    for k, (p, pins) in enumerate(zip(traj["keyframes"], traj.get("at") or [])):
+        for robot_name, conf in pins:
+            values = named.get(robot_name, {}).get(conf)
+            if values is None:
+                out.append(f"keyframe {k}: {robot_name} is said to be at {conf}, which the result "
+                           "does not name")
+                continue
+            q = world.q[p][world.robots[robot_name].q_slice]
+            if len(values) != q.size:
+                out.append(f"keyframe {k}: {conf} has {len(values)} values, {robot_name} {q.size} joints")
+                continue
+            off = np.abs(q - np.asarray(values, dtype=float))
+            if off.max() > tol:
+                worst = int(np.argmax(off))
+                out.append(f"keyframe {k} (point {p}): {robot_name} is not at {conf}: joint {worst} is "
+                           f"{q[worst]:.6f}, {conf} has {values[worst]:.6f} ({off[worst]:.3g} > {tol:g})")
+    return out
+
+
 # ---------------------------------------------------------------- all of it
 
 
@@ -518,7 +550,7 @@ def recheck(data: dict[str, Any], contact_tol: float = 5e-4, samples: int = 50) 
         return [f"no trajectory (status {data.get('status')})"]
     world = build_world(data)
     return (check_collisions(world, samples, contact_tol) + check_held_rigid(world)
-            + check_supports(world) + check_grips(world))
+            + check_supports(world) + check_grips(world) + check_configurations(world))
 
 
 def main(argv: list[str]) -> int:

@@ -29,7 +29,7 @@ def test_a_scene_without_movable_objects(make_lab: Callable[..., Path], tmp_path
                                                "pose: [0.2, 0.2, 0.02]}\n", ""))
     (lab / "domain.pddl").write_text(DOMAIN)
     (lab / "problem.pddl").write_text(PROBLEM)
-    (lab / "refinement.yaml").write_text("actions: {}\nfluents:\n  handempty: handempty\n")
+    (lab / "refinement.yaml").write_text("actions: {}\nfluents:\n  handempty: handempty\nsymbolic: [seen]\n")
     problem = lgp.load(lab)
     assert problem.scene.objects == ()
     result = lgp.solve(problem)

@@ -8,3 +8,4 @@ fluents:
   "on": "on"
   holding: holding
   handempty: handempty
+symbolic: [clear]     # no geometric meaning, on purpose
