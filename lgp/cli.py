@@ -11,9 +11,10 @@ import time
 from pathlib import Path
 from typing import NoReturn
 
+from lgp.bundled import models_dir
 from lgp.errors import LgpError
 
-DEFAULT_PROBLEM = Path(__file__).resolve().parent.parent / "models" / "seed_lab"
+DEFAULT_PROBLEM = models_dir() / "seed_lab"
 
 
 EXIT_CODES = ("exit codes: 0 solved (verify: certified), 1 no solution within the limits (the reason names "
@@ -101,6 +102,18 @@ def _parser() -> argparse.ArgumentParser:
                         "(IPOPT's iterations vary with the warm-start noise)")
     m.add_argument("--top-k", type=int, default=1, help="certified skeletons each search finds")
     m.add_argument("--budget", type=float, default=60.0, help="wall-time budget per solve [s]")
+    c = sub.add_parser("check", help="load a problem, check its start and whether its goal is reachable "
+                                     "symbolically, print its grounded sizes; solves nothing "
+                                     "(exit 0 fine, 1 unreachable, 2 bad input)",
+                       epilog="exit codes: 0 fine (or reachability undecided within the cap), 1 the goal "
+                              "cannot be reached (symbolically, or a goal support floats), 2 bad input")
+    c.add_argument("problem", help="problem folder, problem.pddl or a bundled problem's name")
+    c.add_argument("--max-states", type=int, default=20_000,
+                   help="cap on the symbolic states explored (beyond it: '≥ N (capped)')")
+    n = sub.add_parser("new", help="write a working problem folder NAME/ (a Panda pick-place in the "
+                                   "bundled blocks domain, every scene key commented) to edit",
+                       epilog="exit codes: 0 written, 2 the folder exists already or its parent does not")
+    n.add_argument("name", help="the folder to create (it must not exist)")
     return ap
 
 
@@ -129,6 +142,17 @@ def main(argv: list[str] | None = None) -> int:
             from lgp.bench import run_bench
 
             return run_bench(args.problems, args.repeat, args.seed, args.top_k, args.budget, args.seeds)
+        if args.command == "check":
+            from lgp.check import run_check
+
+            return run_check(args.problem, args.max_states)
+        if args.command == "new":
+            from lgp.new_problem import write_problem
+
+            folder = write_problem(args.name)
+            print(f"wrote {folder}/problem.pddl and {folder}/scene.yaml; next: lgp check {folder}, "
+                  f"lgp solve {folder}")
+            return 0
     except LgpError as e:
         print(f"lgp: error: {e}", file=sys.stderr)
         return 2

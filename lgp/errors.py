@@ -19,6 +19,10 @@ class InputError(LgpError):
         where = "" if self.path is None else (f"{self.path}:{line}: " if line else f"{self.path}: ")
         super().__init__(f"{where}{message}")
 
+    def __reduce__(self) -> tuple[type, tuple[str | None, str, int | None]]:
+        """Pickled with its parts (a worker process's error reaches the parent whole)."""
+        return (type(self), (self.path, self.reason, self.line))
+
 
 class OptionError(LgpError, ValueError):
     """An option out of its range or not one of its choices (API and CLI alike)."""

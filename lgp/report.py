@@ -7,7 +7,7 @@ import sys
 from typing import Any, TextIO
 
 from lgp.problem import Problem
-from lgp.solver import Result
+from lgp.solver import Result, Solution
 
 
 def print_result(problem: Problem, result: Result, file: TextIO | None = None) -> None:
@@ -26,6 +26,8 @@ def print_result(problem: Problem, result: Result, file: TextIO | None = None) -
         say(f"skeleton  {shown.skeleton}" + ("" if best is not None else f" (first tried: {shown.status})"))
         if best is not None:
             say(f"cost      {shown.cost:.6g}")
+        for line in _goal_and_costs(problem, shown):
+            say(line)
         for name, st in shown.stages.items():
             say(f"  {name:<10} {st.status}, {st.iterations} iterations, {_cost(st.cost)}"
                 f"violation {st.violation:.1e}, {st.time_s * 1e3:.0f} ms")
@@ -37,10 +39,29 @@ def print_result(problem: Problem, result: Result, file: TextIO | None = None) -
     say("times     " + ", ".join(f"{k.removesuffix('_s')} {v * 1e3:.0f} ms" for k, v in times.items()))
     if result.search:
         say("search    " + _search_line(result.search))
+    costs = _has_costs(problem)
     for i, cand in enumerate(result.candidates[:6]):
         cost = f" cost {cand.cost:.4g}" if cand.status == "solved" else ""
+        cost += f" action cost {cand.action_cost:g}" if costs else ""
         why = f" — {cand.reason}" if cand.reason else ""
         say(f"  candidate {i}: {cand.status}{cost} {cand.skeleton}{why}")
+
+
+def _has_costs(problem: Problem) -> bool:
+    return any(a.cost for a in problem.task.actions)
+
+
+def _goal_and_costs(problem: Problem, shown: Solution) -> list[str]:
+    """'goal met  (on b red)' when the goal has alternatives (the first disjunct that holds in
+    s_T), 'action cost 3 ...' when the domain has action costs."""
+    lines = []
+    met = shown.skeleton.goal_met(problem.task.goal) if problem.task.goal.alternatives else None
+    if met is not None:
+        lines.append(f"goal met  {met.pddl()}")
+    if _has_costs(problem):
+        lines.append(f"action cost {shown.action_cost:g} (certified skeletons are ranked by cost + "
+                     "action_cost_weight × action cost)")
+    return lines
 
 
 def _cost(cost: float) -> str:

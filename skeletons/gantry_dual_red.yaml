@@ -2,4 +2,3 @@ problem: gantry_dual
 skeleton:
 - [pick, g, b, left]
 - [place, g, b, red]
-- [accept-red, b]

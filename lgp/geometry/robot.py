@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from lgp.errors import LgpError
+from lgp.geometry.known_robots import KNOWN_HANDS, KNOWN_ROBOTS, KnownRobot
 from lgp.geometry.scene import RobotSpec
 
 if TYPE_CHECKING:  # imported lazily at run time; pinocchio has no stubs (its names are Any to mypy)
@@ -24,22 +25,8 @@ if TYPE_CHECKING:  # imported lazily at run time; pinocchio has no stubs (its na
     from lgp.geometry.joint_frames import JointFrames
     from lgp.geometry.kinematics import Kinematics
 
-#: example-robot-data robots lgp knows by name: (URDF, SRDF, default gripper frame, finger joints)
-KNOWN_ROBOTS: dict[str, tuple[str, str, str | None, tuple[str, ...]]] = {
-    "panda": (
-        "panda_description/urdf/panda.urdf",
-        "panda_description/srdf/panda.srdf",
-        "panda_hand_tcp",
-        ("panda_finger_joint1", "panda_finger_joint2"),
-    ),
-    "ur5": ("ur_description/urdf/ur5_robot.urdf", "ur_description/srdf/ur5.srdf", None, ()),
-}
-
-
-#: links that make up the hand of the known robots (excluded against the object they grasp)
-KNOWN_HANDS: dict[str, tuple[str, ...]] = {
-    "panda": ("panda_hand", "panda_leftfinger", "panda_rightfinger"),
-}
+__all__ = ["KNOWN_HANDS", "KNOWN_ROBOTS", "KnownRobot", "Robot", "RobotError", "load_robot",
+           "resolve_model_files", "robots_share_dir", "with_known_defaults"]
 
 
 class RobotError(LgpError):
@@ -65,13 +52,38 @@ def robots_share_dir() -> Path:
 
 
 def resolve_model_files(model: str) -> tuple[str, str | None]:
-    """URDF and SRDF paths for an example-robot-data name."""
+    """URDF and SRDF (None where example-robot-data has none) paths for a known robot's name."""
+    known = _known(model)
+    robots = robots_share_dir() / "example-robot-data" / "robots"
+    return str(robots / known.urdf), None if known.srdf is None else str(robots / known.srdf)
+
+
+def _known(model: str) -> KnownRobot:
     if model not in KNOWN_ROBOTS:
         raise RobotError(f"unknown robot {model!r}; known: {', '.join(sorted(KNOWN_ROBOTS))}, "
                          "or give a URDF path")
-    urdf, srdf, _, _ = KNOWN_ROBOTS[model]
-    robots = robots_share_dir() / "example-robot-data" / "robots"
-    return str(robots / urdf), str(robots / srdf)
+    return KNOWN_ROBOTS[model]
+
+
+def with_known_defaults(spec: RobotSpec) -> RobotSpec:
+    """`spec` with what its known robot declares for its default gripper frame and the scene
+    leaves out: the tool frame that adds it and the grasp depth (a suction tool grasps at the
+    face). A URDF robot, or a gripper frame of the scene's own choosing, is left as it is."""
+    if spec.urdf is not None or spec.model not in KNOWN_ROBOTS:
+        return spec
+    known = KNOWN_ROBOTS[spec.model]
+    if spec.gripper != known.gripper or spec.tool is not None:
+        return spec
+    import dataclasses
+
+    depth = known.grasp_depth if spec.grasp_depth is None else spec.grasp_depth
+    if known.tool is None:
+        return dataclasses.replace(spec, grasp_depth=depth)
+    from lgp.geometry.pose import se3_to_matrix, xyzquat_to_se3
+
+    parent, pose = known.tool
+    return dataclasses.replace(spec, tool_parent=parent, tool=se3_to_matrix(xyzquat_to_se3(pose)),
+                               grasp_depth=depth)
 
 
 @dataclass
@@ -133,6 +145,7 @@ def load_robot(spec: RobotSpec) -> Robot:
     from lgp.geometry.robot_files import check_srdf, check_urdf, pinocchio_errors
     from lgp.geometry.robot_geometry import collision_model
 
+    spec = with_known_defaults(spec)
     urdf, srdf = (spec.urdf, spec.srdf) if spec.urdf else resolve_model_files(spec.model)
     if not os.path.isfile(urdf):
         raise RobotError(f"robot {spec.name}: URDF {urdf} not found")
@@ -170,21 +183,37 @@ def _add_tool(model: pin.Model, spec: RobotSpec) -> None:
     """A frame `spec.gripper` at pose `spec.tool` in frame `spec.tool_parent`."""
     import pinocchio as pin
 
-    parent = str(spec.tool_parent)
-    if not model.existFrame(parent):
+    parent = _frame_id(model, str(spec.tool_parent))
+    if parent is None:
         frames = ", ".join(f.name for f in model.frames if f.name != "universe")
-        raise RobotError(f"robot {spec.name}: unknown tool parent frame {parent!r}; frames: {frames}")
-    pf = model.frames[model.getFrameId(parent)]
+        raise RobotError(f"robot {spec.name}: unknown tool parent frame {spec.tool_parent!r}; "
+                         f"frames: {frames}")
+    if _frame_id(model, spec.gripper) is not None:
+        raise RobotError(f"robot {spec.name}: the tool frame {spec.gripper!r} is already a frame of the "
+                         "URDF; give the tool frame ('gripper') another name, or drop 'tool' to grasp "
+                         "with the URDF's frame")
+    pf = model.frames[parent]
     placement = pf.placement * pin.SE3(spec.tool[:3, :3], spec.tool[:3, 3])  # type: ignore[index]
-    model.addFrame(pin.Frame(spec.gripper, pf.parentJoint, model.getFrameId(parent), placement,
-                             pin.FrameType.OP_FRAME))
+    model.addFrame(pin.Frame(spec.gripper, pf.parentJoint, parent, placement, pin.FrameType.OP_FRAME))
+
+
+def _frame_id(model: pin.Model, name: str) -> int | None:
+    """The frame called `name`, None if there is none; where a link and a joint share the name
+    (SO-100's `gripper`), the link's."""
+    ids = [i for i, f in enumerate(model.frames) if f.name == name]
+    if len(ids) > 1:
+        import pinocchio as pin
+
+        ids = [i for i in ids if model.frames[i].type == pin.FrameType.BODY] or ids
+    return ids[0] if ids else None
 
 
 def _gripper_frame(model: pin.Model, spec: RobotSpec) -> int:
-    if not model.existFrame(spec.gripper):
+    frame = _frame_id(model, spec.gripper)
+    if frame is None:
         frames = ", ".join(f.name for f in model.frames if f.name != "universe")
         raise RobotError(f"robot {spec.name}: unknown gripper frame {spec.gripper!r}; frames: {frames}")
-    return int(model.getFrameId(spec.gripper))
+    return frame
 
 
 def _finger_names(spec: RobotSpec) -> tuple[str, ...]:
@@ -201,24 +230,39 @@ def _joint_q_index(model: pin.Model, joint: str, spec: RobotSpec) -> int:
 
 
 def _start(model: pin.Model, spec: RobotSpec, srdf: str | None) -> np.ndarray:
-    """The start configuration: as given (list or joint->value), else SRDF `default`, else zeros."""
+    """The start configuration: as given (list or joint->value), else the SRDF's reference pose
+    (`default`, or the one the known robot names) with the known robot's start values over it,
+    else zeros."""
     import pinocchio as pin
 
     q = pin.neutral(model)
+    known = KNOWN_ROBOTS.get(spec.model) if spec.urdf is None else None
     if spec.start is None and srdf and os.path.isfile(srdf):
         pin.loadReferenceConfigurations(model, srdf)
+        pose = known.pose if known else "default"
         for e in model.referenceConfigurations:
-            if e.key() == "default":
+            if e.key() == pose:
                 q = np.array(e.data(), dtype=float)
+    if spec.start is None and known and known.start:
+        _set_joints(model, q, known.start, spec)
     elif isinstance(spec.start, dict):
-        for joint, value in spec.start.items():
-            q[_joint_q_index(model, joint, spec)] = value
+        _set_joints(model, q, spec.start, spec)
     elif spec.start is not None:
         if len(spec.start) != model.nq:
             raise RobotError(f"robot {spec.name}: start has {len(spec.start)} values, "
                              f"the model has nq={model.nq}")
         q = np.array(spec.start, dtype=float)
     return np.asarray(q, dtype=float)
+
+
+def _set_joints(model: pin.Model, q: np.ndarray, values: dict[str, float], spec: RobotSpec) -> None:
+    """q[joint] = value [rad or m] for each joint; a continuous joint's angle becomes its (cos, sin)."""
+    for joint, value in values.items():
+        i = _joint_q_index(model, joint, spec)
+        if model.nqs[model.getJointId(joint)] == 2:
+            q[i:i + 2] = np.cos(value), np.sin(value)
+        else:
+            q[i] = value
 
 
 def _gripper_geoms(

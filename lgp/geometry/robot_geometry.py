@@ -33,7 +33,8 @@ def collision_model(
 
 def _merge_per_frame(geom: pin.GeometryModel) -> pin.GeometryModel:
     """One convex hull per link frame: several primitives on one link (the Panda's finger pads
-    are four boxes each) become the hull of their corners, which cuts distance pairs 4x."""
+    are four boxes each) become the hull of their corners, which cuts distance pairs 4x. A link
+    with a round primitive (cylinder, sphere, capsule: no corners) keeps its shapes apart."""
     import coal
     import numpy as np
     import pinocchio as pin
@@ -43,8 +44,9 @@ def _merge_per_frame(geom: pin.GeometryModel) -> pin.GeometryModel:
         groups.setdefault(g.parentFrame, []).append(g)
     merged = pin.GeometryModel()
     for objs in groups.values():
-        if len(objs) == 1:
-            merged.addGeometryObject(objs[0])
+        if len(objs) == 1 or not all(_has_corners(g) for g in objs):
+            for g in objs:
+                merged.addGeometryObject(g)
             continue
         points = np.vstack([_corners(g) for g in objs])
         hull = coal.Convex.convexHull([p for p in points], False, "Qt")
@@ -52,6 +54,11 @@ def _merge_per_frame(geom: pin.GeometryModel) -> pin.GeometryModel:
         merged.addGeometryObject(pin.GeometryObject(first.name.rsplit("_", 1)[0], first.parentJoint,
                                                     first.parentFrame, pin.SE3.Identity(), hull))
     return merged
+
+
+def _has_corners(g: pin.GeometryObject) -> bool:
+    """A box or a convex polytope (the shapes `_corners` spans)."""
+    return hasattr(g.geometry, "halfSide") or hasattr(g.geometry, "points")
 
 
 def _corners(g: pin.GeometryObject) -> np.ndarray:

@@ -5,14 +5,21 @@ A schema a(x_1, ..., x_k) with parameters x_i - T_i is instantiated by every sub
 (= x y) and (not (= x y)) are decided while σ is built. A predicate is static if no schema
 adds or deletes it, so its atoms keep their s_0 truth value in every reachable state; σ(a)
 with a static atom in σ(pre) − s_0 or in σ(pre⁻) ∩ s_0 is never applicable and is pruned.
+
+A schema whose precondition is more than a conjunction of literals keeps those literals as
+above and the rest as one `condition` formula (lgp.logic.conditions), compiled for each σ into
+the action's disjunctive alternatives, its static atoms decided by s_0 (when pruning): a σ(a)
+whose condition is false is never applicable and is pruned too.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 
-from lgp.logic.strips import Action, Atom, State
+from lgp.input_files import MAX_GROUND_ACTIONS
+from lgp.logic.conditions import Formula, TooLarge, compile_condition, free_variables
+from lgp.logic.strips import Action, Atom, Condition, State, factored
 from lgp.logic.type_hierarchy import TypeHierarchy
 
 Binding = Mapping[str, str]
@@ -37,11 +44,16 @@ class Schema:
     delete: frozenset[Atom] = frozenset()
     equal: frozenset[tuple[str, str]] = frozenset()
     unequal: frozenset[tuple[str, str]] = frozenset()
+    condition: Formula | None = None
+    """The rest of the precondition (or, quantifiers, ...), in NNF; None: there is none."""
+    cost: float = 0.0
+    """What the action adds to (total-cost)."""
 
     def __post_init__(self) -> None:
         declared = {v for v, _ in self.params}
         used = {t for atom in self.atoms() for t in atom.args if is_variable(t)}
         used |= {t for pair in self.equal | self.unequal for t in pair if is_variable(t)}
+        used |= free_variables(self.condition) if self.condition is not None else set()
         if used - declared or len(declared) != len(self.params):
             raise ValueError(f"schema {self.name}: undeclared or repeated variables "
                              f"{sorted(used - declared)}")
@@ -129,7 +141,19 @@ def instantiate(schema: Schema, sigma: Binding) -> Action:
 
     args = tuple(sigma[v] for v, _ in schema.params)
     return Action(schema.name, args, part(schema.pre), part(schema.pre_neg), part(schema.add),
-                  part(schema.delete))
+                  part(schema.delete), cost=schema.cost)
+
+
+def with_condition(action: Action, disjuncts: Sequence[Condition]) -> Action | None:
+    """The action with its precondition conjoined with ⋁ disjuncts: their common literals join
+    pre/pre⁻, the rest become its alternatives (those contradicting pre/pre⁻ dropped); None if
+    no disjunct is left (never applicable)."""
+    disjuncts = [d for d in disjuncts if d.pos.isdisjoint(action.pre_neg) and d.neg.isdisjoint(action.pre)]
+    if not disjuncts:
+        return None
+    common, alternatives = factored(disjuncts)
+    return replace(action, pre=action.pre | common.pos, pre_neg=action.pre_neg | common.neg,
+                   alternatives=alternatives)
 
 
 def ground(
@@ -143,12 +167,60 @@ def ground(
     signature."""
     fluent = fluent_predicates(schemas)
     actions: list[Action] = []
-    members: dict[str, list[str]] = {}  # per parameter type, computed once (not per schema and parameter)
+    members = ObjectsOf(objects, types)
+    static = _static_truth(fluent, init) if prune_static else _unknown
     for schema in schemas:
-        for _, pt in schema.params:
-            if pt not in members:
-                members[pt] = sorted(o for o, t in objects.items() if types.is_subtype(t, pt))
-        domains = [members[pt] for _, pt in schema.params]
+        domains = [members(pt) for _, pt in schema.params]
         checks = _checks(schema, lambda p: prune_static and p not in fluent, init)
-        actions.extend(instantiate(schema, sigma) for sigma in _bindings(schema, domains, checks))
+        for sigma in _bindings(schema, domains, checks):
+            action = _ground_action(schema, sigma, members, static)
+            if action is not None:
+                actions.append(action)
+    _check_alternatives(actions)
     return tuple(sorted(actions, key=lambda a: a.signature))
+
+
+def _ground_action(schema: Schema, sigma: Binding, members: Callable[[str], Sequence[str]],
+                   static: Callable[[Atom], bool | None]) -> Action | None:
+    """σ(a), its condition (if any) compiled into alternatives; None if that condition is false."""
+    action = instantiate(schema, sigma)
+    if schema.condition is None:
+        return action
+    disjuncts = compile_condition(schema.condition, sigma, members, f"the precondition of {action}", static)
+    return with_condition(action, disjuncts)
+
+
+def _unknown(atom: Atom) -> bool | None:
+    return None
+
+
+@dataclass
+class ObjectsOf:
+    """type -> its objects (of it or a subtype), sorted by name; computed once per type (not per
+    schema, parameter or quantifier)."""
+
+    objects: Mapping[str, str]
+    types: TypeHierarchy
+    known: dict[str, list[str]] = field(default_factory=dict)
+
+    def __call__(self, type_name: str) -> list[str]:
+        if type_name not in self.known:
+            self.known[type_name] = sorted(o for o, t in self.objects.items()
+                                           if self.types.is_subtype(t, type_name))
+        return self.known[type_name]
+
+
+def _static_truth(fluent: frozenset[str], init: State) -> Callable[[Atom], bool | None]:
+    """An atom's truth in every state if no action changes its predicate (None for a fluent)."""
+    return lambda atom: None if atom.predicate in fluent else atom in init
+
+
+def _check_alternatives(actions: Sequence[Action]) -> None:
+    """Refuse more than MAX_GROUND_ACTIONS ground actions counting each alternative as one (as
+    many as a compilation into one copy per disjunct would make): each is tested in every state."""
+    total = sum(max(1, len(a.alternatives)) for a in actions)
+    if total > MAX_GROUND_ACTIONS:
+        worst = max(actions, key=lambda a: len(a.alternatives))
+        raise TooLarge(f"the task compiles to {total} ground actions counting each disjunct of a "
+                       f"precondition ({worst}: {len(worst.alternatives)}); lgp grounds at most "
+                       f"{MAX_GROUND_ACTIONS}")

@@ -20,8 +20,13 @@ from typing import Any
 from lgp.errors import InputError
 from lgp.input_files import MAX_PDDL_BYTES, MAX_PDDL_DEPTH, read_text
 
-SUPPORTED_REQUIREMENTS = ("strips", "typing", "negative-preconditions", "equality")
-SUPPORTED_TEXT = "lgp supports " + ", ".join(f":{r}" for r in SUPPORTED_REQUIREMENTS)
+SUPPORTED_REQUIREMENTS = ("strips", "typing", "negative-preconditions", "equality",
+                          "disjunctive-preconditions", "existential-preconditions", "universal-preconditions",
+                          "quantified-preconditions", "action-costs")
+_OTHERS = [f":{r}" for r in SUPPORTED_REQUIREMENTS if not r.endswith("-preconditions")]
+_CONDITIONS = [f":{r.removesuffix('preconditions')}" for r in SUPPORTED_REQUIREMENTS
+               if r.endswith("-preconditions")]
+SUPPORTED_TEXT = f"lgp supports {', '.join(_OTHERS)} and {', '.join(_CONDITIONS)}preconditions"
 
 _NAME_CHAR = r"[\w\-]"
 
@@ -170,6 +175,7 @@ _CONSTRUCTS = {
     "numeric-fluents": (":functions", ">=", "<=", ">", "<", "increase", "decrease", "assign", "scale-up",
                         "scale-down"),
     "equality": ("=",),
+    "action-costs": (":functions", "increase"),
     "typing": (":types",),
 }
 
@@ -213,6 +219,8 @@ def _generic_error(source: Source, exc: Exception) -> InputError:
         return source.error(f"undeclared type {name}", source.find_token(name))
     if "numeric" in message:
         return requirement_error(source, "numeric-fluents")
+    if "action costs requirement is not specified" in message:
+        return requirement_error(source, "action-costs")
     message = re.sub(r"Variable\((\w[\w\-]*)\)", r"?\1", message)
     names = _QUOTED.findall(message)
     repeated = "duplicate" in message or "previous known" in message

@@ -5,6 +5,11 @@ construction (120-170 ms, twice per problem load). Here one lark parser with bot
 symbols is built on first use, with lark's own grammar cache (a file in the temporary folder,
 so later processes load it in milliseconds); each parse gets a fresh pddl transformer (they
 keep per-file state), so a parse is the library's own, only faster.
+
+One difference: a problem's goal may use or, imply, exists, forall and '='. The library
+checks their requirements in a problem against those of an inner domain transformer that it
+never fills, so it refuses them always (and cannot read a quantifier's variables there);
+lgp.logic.pddl_reader checks them itself, against the domain's and the problem's requirements.
 """
 
 from __future__ import annotations
@@ -33,14 +38,35 @@ class CachedParser:
 
     def __call__(self, text: str) -> Any:
         from pddl.parser.domain import DomainTransformer
-        from pddl.parser.problem import ProblemTransformer
 
         tree = _lark().parse(text, start=self.start)
-        transformer = DomainTransformer() if self.start == "domain" else ProblemTransformer()
+        transformer = DomainTransformer() if self.start == "domain" else _goal_transformer()()
         try:
             return transformer.transform(tree)
         except VisitError as e:  # the library's own exception, with its own cause kept
             raise e.orig_exc from e.orig_exc.__cause__
+
+
+@lru_cache(maxsize=1)
+def _goal_transformer() -> type:
+    """pddl's ProblemTransformer, with or, imply, exists, forall and '=' allowed in the goal."""
+    from pddl.parser.problem import ProblemTransformer
+    from pddl.requirements import Requirements
+
+    class GoalTransformer(ProblemTransformer):
+        def __init__(self) -> None:
+            super().__init__()
+            self._domain_transformer._extended_requirements = {
+                Requirements.DIS_PRECONDITION, Requirements.EXISTENTIAL_PRECONDITION,
+                Requirements.UNIVERSAL_PRECONDITION, Requirements.EQUALITY}
+
+        def typed_list_variable(self, args: Any) -> Any:  # the quantifiers' variables
+            return self._domain_transformer.typed_list_variable(args)
+
+        def type_def(self, args: Any) -> Any:
+            return self._domain_transformer.type_def(args)
+
+    return GoalTransformer
 
 
 def domain_parser() -> CachedParser:

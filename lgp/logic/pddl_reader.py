@@ -1,9 +1,13 @@
 """Loading a PDDL domain and problem into a ground STRIPS Task.
 
-Supported: :strips, :typing (single types, no `either`), :negative-preconditions, :equality and
-domain constants. Names are case-insensitive in PDDL and are lower-cased. Besides what the pddl
-library checks, this module checks that every predicate, object, constant and variable used is
-declared, that arities match, and that init/goal arguments have the predicate's types.
+Supported: :strips, :typing (single types, no `either`), :negative-preconditions, :equality,
+domain constants, :disjunctive-preconditions, :existential-preconditions,
+:universal-preconditions and :quantified-preconditions (in preconditions and the goal, compiled
+to STRIPS by lgp.logic.conditions: ground actions with disjunctive alternatives, a goal with
+alternative conjunctions) and :action-costs (lgp.logic.pddl_costs). Names are case-insensitive
+in PDDL and are lower-cased. Besides what the pddl library checks, this module checks that every
+predicate, object, constant and variable used is declared, that arities match, that init/goal
+arguments have the predicate's types, and that each construct's requirement is declared.
 """
 
 from __future__ import annotations
@@ -15,16 +19,19 @@ from pathlib import Path
 from typing import Any
 
 from lgp.input_files import MAX_GROUND_ACTIONS
-from lgp.logic.grounding import Schema, ground
+from lgp.logic.conditions import AllOf, Equality, Formula, Literal, TooLarge, compile_condition, conjuncts
+from lgp.logic.grounding import ObjectsOf, Schema, ground
+from lgp.logic.pddl_costs import action_cost, check_functions, check_metric, is_cost_init
 from lgp.logic.pddl_errors import SUPPORTED_REQUIREMENTS, SUPPORTED_TEXT, Source, parse_with, section
-from lgp.logic.pddl_formulas import Literals, Place, conjunction
+from lgp.logic.pddl_formulas import Literals, Place, check_requirements, condition, effect
 from lgp.logic.strips import Atom, Goal, Task
 from lgp.logic.type_hierarchy import ROOT, TypeHierarchy
 
 
 @dataclass(frozen=True)
 class Vocabulary:
-    """What a domain declares: its name, requirements, types, constants and predicate signatures."""
+    """What a domain declares: its name, requirements, types, constants, predicate signatures
+    and whether it declares the (total-cost) function."""
 
     name: str
     requirements: frozenset[str]
@@ -32,6 +39,7 @@ class Vocabulary:
     constants: Mapping[str, str]
     predicates: Mapping[str, tuple[str, ...]]
     """predicate -> the types of its arguments."""
+    total_cost: bool = False
 
 
 def load_task(domain_path: str | Path, problem_path: str | Path, *, prune_static: bool = True) -> Task:
@@ -62,10 +70,11 @@ def read_domain(domain: Any, source: Source) -> tuple[Vocabulary, tuple[Schema, 
     if domain.derived_predicates:
         raise source.error(f"derived predicates are not supported ({SUPPORTED_TEXT})",
                            source.find_form(":derived"))
+    total_cost = check_functions(domain.functions, requirements, source)
     types = TypeHierarchy.from_mapping({_lower(t): _lower(p) if p else None for t, p in domain.types.items()})
     constants = _typed_names(domain.constants, types, source, "constant")
     predicates = _predicates(domain.predicates, types, source)
-    vocabulary = Vocabulary(_lower(domain.name), requirements, types, constants, predicates)
+    vocabulary = Vocabulary(_lower(domain.name), requirements, types, constants, predicates, total_cost)
     actions = sorted(domain.actions, key=lambda a: _lower(a.name))
     schemas = tuple(_schema(a, vocabulary, source) for a in actions)
     names = Counter(s.name for s in schemas)
@@ -128,18 +137,45 @@ def _schema(action: Any, vocabulary: Vocabulary, source: Source) -> Schema:
     name = _lower(action.name)
     at = section(f":action {name}")
     params = _parameters(action, name, vocabulary, source)
-    pre = conjunction(action.precondition, Place(source, f"the precondition of action {name}", at))
-    effect = conjunction(action.effect, Place(source, f"the effect of action {name}", at))
-    _check_effect(effect, Place(source, f"the effect of action {name}", at))
-    if pre.neg and "negative-preconditions" not in vocabulary.requirements:
-        raise source.error(f"negative precondition in action {name} needs requirement "
-                           ":negative-preconditions in (:requirements ...)", source.find(_NEGATED_ATOM, at))
     lift = _Lifter(vocabulary, frozenset(v for v, _ in params), source, at, f"action {name}")
-    return Schema(name, params, lift.atoms(pre.pos), lift.atoms(pre.neg), lift.atoms(effect.pos),
-                  lift.atoms(effect.neg), lift.pairs(pre.equal), lift.pairs(pre.unequal))
+    place = Place(source, f"the precondition of action {name}", at)
+    pre = condition(action.precondition, place, lift)
+    negation = source.error(f"negative precondition in action {name} needs requirement "
+                            ":negative-preconditions in (:requirements ...)", source.find(_NEGATED_ATOM, at))
+    check_requirements(pre, vocabulary.requirements, place, negation)
+    effect_place = Place(source, f"the effect of action {name}", at)
+    literals, increases = effect(action.effect, effect_place)
+    _check_effect(literals, effect_place)
+    cost = action_cost(increases, vocabulary.requirements, vocabulary.total_cost, effect_place)
+    parts = _Split.of(pre.formula)
+    return Schema(name, params, parts.pos, parts.neg, lift.atoms(literals.pos), lift.atoms(literals.neg),
+                  parts.equal, parts.unequal, parts.rest, cost)
 
 
 _NEGATED_ATOM = r"\(\s*not\s*\(\s*(?!=)"
+
+
+@dataclass(frozen=True)
+class _Split:
+    """A schema's precondition: its top-level literals (for grounding's early pruning) and the rest."""
+
+    pos: frozenset[Atom]
+    neg: frozenset[Atom]
+    equal: frozenset[tuple[str, str]]
+    unequal: frozenset[tuple[str, str]]
+    rest: Formula | None
+
+    @classmethod
+    def of(cls, formula: Formula) -> _Split:
+        parts = conjuncts(formula)
+        atoms = [p for p in parts if isinstance(p, Literal)]
+        pairs = [p for p in parts if isinstance(p, Equality)]
+        rest = tuple(p for p in parts if not isinstance(p, (Literal, Equality)))
+        return cls(frozenset(a.atom for a in atoms if a.positive),
+                   frozenset(a.atom for a in atoms if not a.positive),
+                   frozenset((e.left, e.right) for e in pairs if e.positive),
+                   frozenset((e.left, e.right) for e in pairs if not e.positive),
+                   (rest[0] if len(rest) == 1 else AllOf(rest)) if rest else None)
 
 
 def _parameters(action: Any, name: str, vocabulary: Vocabulary,
@@ -170,10 +206,10 @@ class _Lifter:
     at: str
     where: str
 
-    def term(self, term: Any) -> str:
+    def term(self, term: Any, scope: frozenset[str] = frozenset()) -> str:
         if type(term).__name__ == "Variable":
             name = f"?{_lower(term.name)}"
-            if name not in self.variables:
+            if name not in self.variables and name not in scope:
                 raise self.source.error(f"undeclared variable {name} in {self.where}",
                                         self.source.find_token(name, self.at))
             return name
@@ -183,8 +219,8 @@ class _Lifter:
                                     self.source.find_token(name, self.at))
         return name
 
-    def atom(self, predicate: Any) -> Atom:
-        args = tuple(self.term(t) for t in predicate.terms)
+    def atom(self, predicate: Any, scope: frozenset[str] = frozenset()) -> Atom:
+        args = tuple(self.term(t, scope) for t in predicate.terms)
         place = Place(self.source, self.where, self.at)
         _check_signature(_lower(predicate.name), args, self.vocabulary, place)
         return Atom(_lower(predicate.name), args)
@@ -192,8 +228,10 @@ class _Lifter:
     def atoms(self, predicates: Iterable[Any]) -> frozenset[Atom]:
         return frozenset(self.atom(p) for p in predicates)
 
-    def pairs(self, equalities: Iterable[Any]) -> frozenset[tuple[str, str]]:
-        return frozenset((self.term(e.left), self.term(e.right)) for e in equalities)
+    def variable(self, variable: Any) -> tuple[str, str]:
+        name = f"?{_lower(variable.name)}"
+        what = f"variable {name} in {self.where}"
+        return name, _single_type(variable, self.vocabulary.types, self.source, what)
 
 
 def _check_signature(name: str, args: tuple[str, ...], vocabulary: Vocabulary, place: Place) -> None:
@@ -215,16 +253,17 @@ def read_problem(
 ) -> Task:
     """The ground Task of a parsed pddl Problem over a domain's vocabulary and schemas."""
     _check_domain_name(problem, source, vocabulary)
-    _requirements(problem.requirements, source)
-    if problem.metric is not None:
-        raise source.error(f"(:metric ...) is not supported ({SUPPORTED_TEXT})", source.find_form(":metric"))
+    declared = _requirements(problem.requirements, source) | vocabulary.requirements
+    check_metric(problem.metric, vocabulary.requirements, source)
     objects = _objects(problem.objects, vocabulary, source)
     grounder = _Grounder(vocabulary, objects, source)
-    init = frozenset(grounder.fact(f) for f in problem.init)
-    goal_literals = conjunction(problem.goal, Place(source, "the goal", section(":goal")))
-    goal = grounder.goal(goal_literals)
+    init = frozenset(grounder.fact(f) for f in problem.init if not is_cost_init(f, vocabulary.requirements))
+    goal = grounder.goal(problem.goal, declared)
     _check_ground_size(schemas, objects, vocabulary.types, source)
-    actions = ground(schemas, objects, vocabulary.types, init, prune_static)
+    try:
+        actions = ground(schemas, objects, vocabulary.types, init, prune_static)
+    except TooLarge as e:
+        raise source.error(str(e), source.find_form(":objects")) from None
     return Task(_lower(problem.name), vocabulary.name, tuple(sorted(objects.items())), actions, init, goal,
                 vocabulary.types)
 
@@ -286,31 +325,68 @@ class _Grounder:
             raise place.error(f"numeric fluent in the initial state is not supported ({SUPPORTED_TEXT})", "=")
         return self.atom(formula, place)
 
-    def goal(self, literals: Literals) -> Goal:
+    def goal(self, formula: Any, declared: frozenset[str]) -> Goal:
+        """The goal in factored DNF (its quantifiers expanded over the objects, its equalities
+        decided); InputError if a construct's requirement is not declared (in the domain or the
+        problem), if it is too large, or if it is false whatever the state."""
         place = Place(self.source, "the goal", section(":goal"))
-        if literals.neg and "negative-preconditions" not in self.vocabulary.requirements:
-            raise self.source.error("negative goal needs requirement :negative-preconditions in the domain",
-                                    self.source.find(_NEGATED_ATOM, place.section))
-        return Goal(frozenset(self.atom(p, place) for p in literals.pos),
-                    frozenset(self.atom(p, place) for p in literals.neg))
+        reading = condition(formula, place, _GoalLeaves(self, place), precondition=False)
+        negation = self.source.error("negative goal needs requirement :negative-preconditions in the domain",
+                                     self.source.find(_NEGATED_ATOM, place.section))
+        check_requirements(reading, declared, place, negation)
+        try:
+            disjuncts = compile_condition(reading.formula, {}, ObjectsOf(self.objects, self.vocabulary.types),
+                                          "the goal")
+        except TooLarge as e:
+            raise place.error(str(e)) from None
+        if not disjuncts:
+            raise place.error("the goal is false in every state (its quantifiers expanded over the objects "
+                              "and its (= ...) decided, no disjunct is left)")
+        return Goal.of(disjuncts)
 
-    def atom(self, predicate: Any, place: Place) -> Atom:
+    def atom(self, predicate: Any, place: Place, scope: frozenset[str] = frozenset()) -> Atom:
+        """An atom of the init or the goal (quantified variables in `scope` allowed), its objects'
+        types checked (a variable ranges over its type's objects: atoms of other types stay false)."""
         name = _lower(predicate.name)
-        args = tuple(self.argument(t, place) for t in predicate.terms)
+        args = tuple(self.argument(t, place, scope) for t in predicate.terms)
         _check_signature(name, args, self.vocabulary, place)
         for i, (arg, wanted) in enumerate(zip(args, self.vocabulary.predicates[name]), 1):
+            if arg in scope:
+                continue
             if not self.vocabulary.types.is_subtype(self.objects[arg], wanted):
                 raise self.source.error(f"object {arg} has type {self.objects[arg]}, but argument {i} of "
                                         f"{name} must be {wanted} (in {place.where})",
                                         self.source.find_token(arg, place.section))
         return Atom(name, args)
 
-    def argument(self, term: Any, place: Place) -> str:
+    def argument(self, term: Any, place: Place, scope: frozenset[str] = frozenset()) -> str:
         name = _lower(term.name)
         if type(term).__name__ == "Variable":
-            raise self.source.error(f"variable ?{name} in {place.where} (only objects are allowed)",
+            if f"?{name}" in scope:
+                return f"?{name}"
+            raise self.source.error(f"variable ?{name} in {place.where} (only objects are allowed, and "
+                                    "variables of an enclosing exists or forall)",
                                     self.source.find_token(f"?{name}", place.section))
         if name not in self.objects:
             raise self.source.error(f"undefined object {name} in {place.where}",
                                     self.source.find_token(name, place.section))
         return name
+
+
+@dataclass(frozen=True)
+class _GoalLeaves:
+    """The leaves of the goal's condition (lgp.logic.pddl_formulas.Leaves), read by a _Grounder."""
+
+    grounder: _Grounder
+    place: Place
+
+    def atom(self, predicate: Any, scope: frozenset[str]) -> Atom:
+        return self.grounder.atom(predicate, self.place, scope)
+
+    def term(self, term: Any, scope: frozenset[str]) -> str:
+        return self.grounder.argument(term, self.place, scope)
+
+    def variable(self, variable: Any) -> tuple[str, str]:
+        name = f"?{_lower(variable.name)}"
+        types = self.grounder.vocabulary.types
+        return name, _single_type(variable, types, self.grounder.source, f"variable {name} in the goal")

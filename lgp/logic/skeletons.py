@@ -18,7 +18,7 @@ from types import MappingProxyType
 from typing import Generic, TypeVar
 
 from lgp.errors import LgpError
-from lgp.logic.strips import Action, State, Task, states_along, successor, validate_plan
+from lgp.logic.strips import Action, Condition, Goal, State, Task, states_along, successor, validate_plan
 from lgp.resources import Limits
 
 DEFAULT_MAX_STATES = 200_000
@@ -46,6 +46,16 @@ class Skeleton:
     def signatures(self) -> tuple[tuple[str, ...], ...]:
         """The (name, *args) of each action: the skeleton's identity and sort key."""
         return tuple(a.signature for a in self.actions)
+
+    @property
+    def action_cost(self) -> float:
+        """Σ of its actions' costs (:action-costs; 0 without)."""
+        return float(sum(a.cost for a in self.actions))
+
+    def goal_met(self, goal: Goal) -> Condition | None:
+        """The disjunct of `goal` the skeleton claims to meet: the first that holds in s_T (for a
+        goal without alternatives, the goal itself); None if the goal does not hold in s_T."""
+        return goal.met(self.states[-1])
 
     @classmethod
     def of(cls, task: Task, actions: Sequence[str | Sequence[str]]) -> Skeleton:

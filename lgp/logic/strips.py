@@ -5,6 +5,13 @@ A ground action a = <pre, add, del> (plus negative preconditions pre⁻) is appl
 iff pre ⊆ s and pre⁻ ∩ s = ∅, and its successor is γ(s, a) = (s − del) ∪ add.
 A plan a_1..a_T is valid iff every a_t is applicable in s_{t-1} = γ(s_{t-2}, a_{t-1})
 and the goal holds in s_T.
+
+Disjunctive preconditions and goals (compiled from or / imply / exists / forall by
+lgp.logic.conditions) are kept in disjunctive normal form φ = ⋁_i (P_i ∧ ¬N_i), factored as
+the part C common to every disjunct and the alternatives D_i = disjunct_i − C: φ holds in s
+iff C holds and some D_i does. An action keeps one identity (its signature) whatever disjunct
+of its precondition holds: its effects do not depend on it, so copies per disjunct would only
+make the names of a skeleton ambiguous.
 """
 
 from __future__ import annotations
@@ -52,9 +59,67 @@ def _atoms(atoms: Iterable[Atom]) -> str:
     return ", ".join(str(atom) for atom in sorted(atoms))
 
 
+def _literals(pos: frozenset[Atom], neg: frozenset[Atom], s: State) -> list[str]:
+    """The missing pos − s and the present neg ∩ s, as message parts."""
+    missing, present = pos - s, neg & s
+    parts = [f"missing {_atoms(missing)}"] if missing else []
+    return parts + ([f"must be false: {_atoms(present)}"] if present else [])
+
+
+def _none_of(alternatives: tuple[Condition, ...]) -> str:
+    return f"none of {len(alternatives)} alternatives holds: " + " | ".join(f"({a})" for a in alternatives)
+
+
+@dataclass(frozen=True)
+class Condition:
+    """A conjunction of literals: pos ⊆ s and neg ∩ s = ∅ (one disjunct of a DNF)."""
+
+    pos: frozenset[Atom] = frozenset()
+    neg: frozenset[Atom] = frozenset()
+
+    def satisfied(self, s: State) -> bool:
+        return self.pos <= s and self.neg.isdisjoint(s)
+
+    def __or__(self, other: Condition) -> Condition:
+        """The conjunction of both (the union of their literals)."""
+        return Condition(self.pos | other.pos, self.neg | other.neg)
+
+    def __str__(self) -> str:
+        return " & ".join(_texts(self.pos, self.neg)) or "true"
+
+    def pddl(self) -> str:
+        """As PDDL: '(on b red)', '(and (on b red) (not (holding g b)))', '(and)' for true."""
+        literals = [_pddl_atom(p) for p in sorted(self.pos)]
+        literals += [f"(not {_pddl_atom(n)})" for n in sorted(self.neg)]
+        return literals[0] if len(literals) == 1 else f"(and{''.join(' ' + x for x in literals)})"
+
+
+def _texts(pos: frozenset[Atom], neg: frozenset[Atom]) -> list[str]:
+    return [str(p) for p in sorted(pos)] + [f"not {n}" for n in sorted(neg)]
+
+
+def _pddl_atom(atom: Atom) -> str:
+    return f"({' '.join((atom.predicate, *atom.args))})"
+
+
+def factored(disjuncts: Sequence[Condition]) -> tuple[Condition, tuple[Condition, ...]]:
+    """A DNF ⋁_i disjunct_i as (C, D): C the literals common to all disjuncts, D_i = disjunct_i − C
+    (duplicates dropped, order kept); D = () when one D_i is empty (then the DNF is just C).
+    ValueError on an empty DNF (false: there is no C)."""
+    if not disjuncts:
+        raise ValueError("an empty disjunction is false: it has no factored form")
+    pos = frozenset.intersection(*(d.pos for d in disjuncts))
+    neg = frozenset.intersection(*(d.neg for d in disjuncts))
+    rest = tuple(dict.fromkeys(Condition(d.pos - pos, d.neg - neg) for d in disjuncts))
+    return Condition(pos, neg), (() if Condition() in rest else rest)
+
+
 @dataclass(frozen=True)
 class Action:
-    """A ground action a = <pre, add, del> with negative preconditions pre⁻."""
+    """A ground action a = <pre, add, del> with negative preconditions pre⁻, and `alternatives`
+    D_1..D_n when its precondition is disjunctive: then it is applicable iff pre and pre⁻ hold
+    and some D_i does (the module docstring says why one action, not one copy per D_i).
+    `cost`: what the action adds to (total-cost) (:action-costs; 0 without)."""
 
     name: str
     args: tuple[str, ...]
@@ -62,6 +127,8 @@ class Action:
     pre_neg: frozenset[Atom] = frozenset()
     add: frozenset[Atom] = frozenset()
     delete: frozenset[Atom] = frozenset()
+    alternatives: tuple[Condition, ...] = ()
+    cost: float = 0.0
 
     @property
     def signature(self) -> tuple[str, ...]:
@@ -69,14 +136,16 @@ class Action:
         return (self.name, *self.args)
 
     def applicable(self, s: State) -> bool:
-        """a is applicable in s iff pre ⊆ s and pre⁻ ∩ s = ∅."""
-        return self.pre <= s and self.pre_neg.isdisjoint(s)
+        """a is applicable in s iff pre ⊆ s, pre⁻ ∩ s = ∅ and (no alternatives or one holds)."""
+        return self.pre <= s and self.pre_neg.isdisjoint(s) and \
+            (not self.alternatives or any(d.satisfied(s) for d in self.alternatives))
 
     def violations(self, s: State) -> str:
-        """Why a is not applicable in s: the missing pre − s and the present pre⁻ ∩ s ('' if applicable)."""
-        missing, present = self.pre - s, self.pre_neg & s
-        parts = [f"missing {_atoms(missing)}"] if missing else []
-        parts += [f"must be false: {_atoms(present)}"] if present else []
+        """Why a is not applicable in s: the missing pre − s, the present pre⁻ ∩ s and, if no
+        alternative holds, the alternatives ('' if applicable)."""
+        parts = _literals(self.pre, self.pre_neg, s)
+        if self.alternatives and not any(d.satisfied(s) for d in self.alternatives):
+            parts.append(_none_of(self.alternatives))
         return "; ".join(parts)
 
     def __str__(self) -> str:
@@ -100,24 +169,52 @@ def states_along(init: State, actions: Iterable[Action]) -> tuple[State, ...]:
 
 @dataclass(frozen=True)
 class Goal:
-    """A conjunctive goal: pos ⊆ s and neg ∩ s = ∅."""
+    """A goal: pos ⊆ s and neg ∩ s = ∅ (what every disjunct shares) and, for a disjunctive goal,
+    one of the `alternatives` D_1..D_n in the order written (the first that holds is the one
+    met, `met`). `pos` alone is what must hold in any case."""
 
     pos: frozenset[Atom] = frozenset()
     neg: frozenset[Atom] = frozenset()
+    alternatives: tuple[Condition, ...] = ()
+
+    @classmethod
+    def of(cls, disjuncts: Sequence[Condition]) -> Goal:
+        """The goal ⋁_i disjunct_i (factored); ValueError if there is no disjunct (false)."""
+        common, alternatives = factored(disjuncts)
+        return cls(common.pos, common.neg, alternatives)
+
+    @property
+    def disjuncts(self) -> tuple[Condition, ...]:
+        """The whole conjunctions, pos/neg with each alternative (just pos/neg without any)."""
+        common = Condition(self.pos, self.neg)
+        return tuple(common | d for d in self.alternatives) or (common,)
 
     def satisfied(self, s: State) -> bool:
-        """True iff pos ⊆ s and neg ∩ s = ∅."""
-        return self.pos <= s and self.neg.isdisjoint(s)
+        """True iff pos ⊆ s, neg ∩ s = ∅ and (no alternatives or one holds)."""
+        return self.pos <= s and self.neg.isdisjoint(s) and \
+            (not self.alternatives or any(d.satisfied(s) for d in self.alternatives))
+
+    def met(self, s: State) -> Condition | None:
+        """The disjunct met in s: the first whole conjunction of `disjuncts` that holds (None: none)."""
+        return next((d for d in self.disjuncts if d.satisfied(s)), None)
+
+    def atoms(self) -> frozenset[Atom]:
+        """Every atom the goal mentions, in any literal of any disjunct."""
+        return frozenset().union(self.pos, self.neg, *(d.pos | d.neg for d in self.alternatives))
 
     def violations(self, s: State) -> str:
-        """The missing pos − s and the present neg ∩ s ('' if satisfied)."""
-        missing, present = self.pos - s, self.neg & s
-        parts = [f"missing {_atoms(missing)}"] if missing else []
-        parts += [f"must be false: {_atoms(present)}"] if present else []
+        """The missing pos − s, the present neg ∩ s and, if no alternative holds, the
+        alternatives ('' if satisfied)."""
+        parts = _literals(self.pos, self.neg, s)
+        if self.alternatives and not any(d.satisfied(s) for d in self.alternatives):
+            parts.append(_none_of(self.alternatives))
         return "; ".join(parts)
 
     def __str__(self) -> str:
-        return " & ".join([str(p) for p in sorted(self.pos)] + [f"not {n}" for n in sorted(self.neg)])
+        """'on(a,b) & not on(b,c)'; a disjunctive goal: its disjuncts, 'on(b,red) | on(b,green)'."""
+        if not self.alternatives:
+            return " & ".join(_texts(self.pos, self.neg))
+        return " | ".join(f"({d})" if len(d.pos) + len(d.neg) > 1 else str(d) for d in self.disjuncts)
 
 
 @dataclass(frozen=True)
@@ -166,11 +263,18 @@ class Task:
         def one(atoms: frozenset[Atom]) -> frozenset[Atom]:
             return frozenset(pool.setdefault(atom, atom) for atom in atoms)
 
+        def both(c: Condition) -> Condition:
+            return Condition(one(c.pos), one(c.neg))
+
         object.__setattr__(self, "init", one(self.init))
-        object.__setattr__(self, "goal", Goal(one(self.goal.pos), one(self.goal.neg)))
+        goal = self.goal
+        alternatives = tuple(map(both, goal.alternatives))
+        object.__setattr__(self, "goal", Goal(one(goal.pos), one(goal.neg), alternatives))
         for a in self.actions:  # equal sets swapped in: the actions' values (and identities) stay
             for name in ("pre", "pre_neg", "add", "delete"):
                 object.__setattr__(a, name, one(getattr(a, name)))
+            if a.alternatives:
+                object.__setattr__(a, "alternatives", tuple(map(both, a.alternatives)))
 
     @cached_property
     def _index(self) -> _ActionIndex:

@@ -19,6 +19,7 @@ from lgp.logic.skeletons import Skeleton
 from lgp.modes.modes import Mode, Switch, fluent_roles
 from lgp.modes.trajectory import Trajectory
 from lgp.problem import Problem
+from lgp.refinement.approach_start import approach_start
 from lgp.refinement.blame import action_violations, collision_context
 from lgp.refinement.layout import Layout
 from lgp.refinement.named_rows import NamedRows
@@ -134,6 +135,11 @@ class Solution:
     stages: dict[str, NlpResult] = field(default_factory=dict)
     times: dict[str, float] = field(default_factory=dict)
     failed_action: int | None = None
+
+    @property
+    def action_cost(self) -> float:
+        """Σ of the skeleton's action costs (:action-costs; 0 without); `cost` is the path's alone."""
+        return self.skeleton.action_cost
 
     def __repr__(self) -> str:
         cost = "" if self.status != "solved" else f", cost={self.cost:.4g}"
@@ -284,9 +290,10 @@ def _path_solution(problem: Problem, bound: KeyframeBound, options: RefineOption
     start = _interpolate(bound.q, opts.steps)
     if options.homotopy == "auto":
         start = homotopy_start(problem, bound, start, options.seed, deadline)
-    x0 = _perturbed(world, start, skeleton_rng(skeleton, options.seed + 1))
     layout = Layout(len(skeleton), opts.steps, opts.substeps, approach_checks(len(skeleton), opts.steps))
     switches, modes = problem.modes(skeleton)
+    start = approach_start(world, layout, modes, switches, start, dict(problem.refinement.approach))
+    x0 = _perturbed(world, start, skeleton_rng(skeleton, options.seed + 1))
     # the approach rows take path points only: the same for every densified layout, built once
     checkpoint("the approach rows")
     approach = path_rows(world, layout, modes, switches, dict(problem.refinement.approach))
@@ -465,8 +472,10 @@ def _stop(limits: Limits, polished: tuple[Program, NlpResult] | None) -> bool:
 def _certified(problem: Problem, sol: Solution, prog: Program, res: NlpResult, modes: list[Mode],
                switches: list[Switch | None], t0: float) -> Solution:
     sol.trajectory = decode(prog, res.x, modes)
+    goal = problem.task.goal  # a disjunctive goal: the certificate checks the disjunct the skeleton claims
+    claimed = sol.skeleton.goal_met(goal) if goal.alternatives else None
     sol.certificate = certify(problem.world, problem.refinement, sol.trajectory, list(sol.skeleton.states),
-                              switches, problem.tolerances)
+                              switches, problem.tolerances, goal=claimed)
     sol.cost = res.cost
     sol.status = "solved" if sol.certificate.ok else "uncertified"
     sol.reason = "" if sol.certificate.ok else "certificate " + sol.certificate.summary()

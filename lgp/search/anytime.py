@@ -5,8 +5,9 @@ first: the symbolic one (goal still reachable within the length limit) on every 
 free; the keyframe program of the whole skeleton at a leaf; when that fails, the keyframe
 program of the prefix ending at the action it blames, which, if infeasible, prunes every
 skeleton below that prefix; the full path and its certificate only for skeletons whose
-keyframes are feasible. Certified skeletons are kept ranked by path cost until `top_k` are
-found, the tree is exhausted or the budget is spent.
+keyframes are feasible. Certified skeletons are kept ranked by path cost (plus
+`action_cost_weight` × their action costs, `ranking_cost`) until `top_k` are found, the tree
+is exhausted or the budget is spent.
 """
 
 from __future__ import annotations
@@ -114,7 +115,7 @@ def tree_search(
         else:
             skeleton = frontier.skeleton(node)
             sol = _evaluate(problem, bounds, skeleton, options, deadline, report)
-            _record(out, sol, t0)
+            _record(out, sol, t0, options.action_cost_weight)
             report("verdict", str(skeleton), sol.status + (f": {sol.reason}" if sol.reason else ""))
     _finish(out.stats, frontier, bounds)
     report("done", "", out.limit or ("top_k certified" if out.solved else "tree exhausted"))
@@ -188,7 +189,12 @@ def _evaluate(problem: Problem, bounds: PrefixBounds, skeleton: Skeleton, option
     return failed_keyframes(bound, reason)
 
 
-def _record(out: SearchOutcome, sol: Solution, t0: float) -> None:
+def ranking_cost(sol: Solution, action_cost_weight: float) -> float:
+    """What certified skeletons are ranked by: path cost + weight × Σ action costs."""
+    return sol.cost + action_cost_weight * sol.action_cost if action_cost_weight else sol.cost
+
+
+def _record(out: SearchOutcome, sol: Solution, t0: float, action_cost_weight: float = 1.0) -> None:
     out.stats.skeletons += 1
     out.stats.paths += "path" in sol.stages
     now = time.perf_counter() - t0
@@ -197,10 +203,13 @@ def _record(out: SearchOutcome, sol: Solution, t0: float) -> None:
         out.limit = out.limit or _stage_limit(sol.status)
         return
     out.stats.first_s = now if out.stats.first_s is None else out.stats.first_s
-    if not out.solved or sol.cost < out.solved[0].cost:
+    def rank(s: Solution) -> float:
+        return ranking_cost(s, action_cost_weight)
+
+    if not out.solved or rank(sol) < rank(out.solved[0]):
         out.stats.best_s = now
     out.solved.append(sol)
-    out.solved.sort(key=lambda s: s.cost)
+    out.solved.sort(key=rank)
 
 
 def _finish(stats: SearchStats, frontier: Frontier, bounds: PrefixBounds) -> None:

@@ -16,8 +16,9 @@ __all__ = ["AUTO_FLAT_VARIABLES", "RefineOptions", "SolveOptions", "path_hessian
 @dataclass(frozen=True)
 class SolveOptions(RefineOptions):
     """`budget_s` [s] of wall time for the whole solve; `top_k` certified skeletons to find
-    before stopping (ranked by path cost); `max_length` longest skeleton tried (None: the
-    shortest plan's length + `extra_length`); `max_open` cap on open search nodes (memory);
+    before stopping (ranked by path cost + `action_cost_weight` × action costs); `max_length`
+    longest skeleton tried (None: the shortest plan's length + `extra_length`); `max_open` cap
+    on open search nodes (memory);
     and the refinement's settings (RefineOptions: `seed` of the warm-start noise, ...)."""
 
     budget_s: float = 60.0
@@ -35,6 +36,10 @@ class SolveOptions(RefineOptions):
     # states the symbolic search explores at most (its memory); past it the answer is "capped"
     # unless a goal state was reached first
     max_states: int = 200_000
+    # certified skeletons are ranked by path cost + action_cost_weight × Σ action costs
+    # (:action-costs): 0 ranks by path cost alone; with unit costs a weight makes each action dearer,
+    # so a user can prefer fewer actions
+    action_cost_weight: float = 1.0
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -47,3 +52,4 @@ class SolveOptions(RefineOptions):
         choice("prefix_bounds", self.prefix_bounds, PREFIX_BOUNDS)
         number("round_trips", self.round_trips, 0, 100, integer=True)
         number("max_states", self.max_states, 1, 10**9, integer=True)
+        number("action_cost_weight", self.action_cost_weight, 0.0)

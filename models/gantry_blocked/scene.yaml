@@ -1,6 +1,6 @@
 # As gantry_tight's world: the goal region is 30 cm long in x (one 20 cm block fits) and block A
 # stands in its middle, so A must be taken out (to `left` or `right`) before B goes in.
-domain: ../domains/gantry
+domain: gantry
 robots:
   g:
     urdf: ../robots/gantry_xz/gantry_xz.urdf

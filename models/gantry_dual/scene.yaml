@@ -1,5 +1,6 @@
 # As gantry_tight's world. Red (30 cm long in x, one block fits) holds block C in its middle;
 # green (30 cm) is free but 0.9 m farther along the ground.
+domain: gantry
 robots:
   g:
     urdf: ../robots/gantry_xz/gantry_xz.urdf

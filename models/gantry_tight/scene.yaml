@@ -1,7 +1,7 @@
 # PDDLStream's 2D continuous_tamp, rescaled: an x-z gantry over a ground slab (top face z = 0).
 # Blocks A and B (20 cm cubes) stand in the region `left`; the goal region is 42 cm long in x,
 # so the two blocks fit side by side with 2 cm to spare in all.
-domain: ../domains/gantry
+domain: gantry
 robots:
   g:
     urdf: ../robots/gantry_xz/gantry_xz.urdf

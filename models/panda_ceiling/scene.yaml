@@ -1,7 +1,7 @@
 # b1 stands under a low ceiling (a 2 cm slab, underside 0.36 m above the table): the Panda can
 # pick a single box there with a top grasp (needs >= 0.33 m, measured) but not stack three boxes
 # (needs >= 0.43 m, measured), so the tower must be built elsewhere, e.g. on the open region.
-domain: ../domains/blocks
+domain: blocks
 robots:
   panda: {model: panda, base: [0.0, 0.0, 0.0]}
 obstacles:

@@ -1,7 +1,7 @@
 # Two Pandas 1.2 m apart along y, each with its own table. The 20 cm tall box starts on a's
 # table, out of b's reach; the goal region is on b's table, out of a's reach (a Panda reaches
 # about 0.85 m): a picks it from the top, hands it to b, who grasps it from the side.
-domain: ../domains/handover
+domain: handover
 robots:
   a:
     model: panda

@@ -1,5 +1,5 @@
 # The goal spot of b1 is occupied by b2 at the start: b2 must be moved to the table first.
-domain: ../domains/blocks
+domain: blocks
 robots:
   panda: {model: panda, base: [0.0, 0.0, 0.0]}
 obstacles:

@@ -1,5 +1,5 @@
 # The Franka Panda moves a 5 cm box 40 cm across the table into a goal region.
-domain: ../domains/blocks
+domain: blocks
 robots:
   panda:
     model: panda            # example-robot-data; start: the SRDF's default pose

@@ -1,5 +1,5 @@
 # Three 5 cm boxes spread on the table are stacked bottom-up on a target spot.
-domain: ../domains/blocks
+domain: blocks
 robots:
   panda: {model: panda, base: [0.0, 0.0, 0.0]}
 obstacles:

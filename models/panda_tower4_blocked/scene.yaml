@@ -1,6 +1,6 @@
 # Four 5 cm boxes spread on the table are stacked bottom-up on a target spot into a 20 cm tower;
 # a fifth box b5 stands on the spot at the start and must go elsewhere on the table first.
-domain: ../domains/blocks
+domain: blocks
 robots:
   panda: {model: panda, base: [0.0, 0.0, 0.0]}
 obstacles:

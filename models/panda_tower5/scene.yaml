@@ -1,5 +1,5 @@
 # Five 5 cm boxes spread on the table are stacked bottom-up on a target spot into a 25 cm tower.
-domain: ../domains/blocks
+domain: blocks
 robots:
   panda: {model: panda, base: [0.0, 0.0, 0.0]}
 obstacles:

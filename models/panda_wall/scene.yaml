@@ -1,5 +1,5 @@
 # A 25 cm wall stands between the box and its goal region: the box must be lifted over it.
-domain: ../domains/blocks
+domain: blocks
 robots:
   panda: {model: panda, base: [0.0, 0.0, 0.0]}
 obstacles:

@@ -3,7 +3,7 @@
 # (y < 0), pad_b in front, pad_c at the left. A low post (15 cm, under the links) stands between
 # the shoulder and pad_b, so the token cannot go straight from pad_a to pad_c. The arm starts
 # folded at the right; the token (a cylinder) starts on pad_a and must end on pad_c.
-domain: ../domains/pads
+domain: pads
 robots:
   arm:
     urdf: ../robots/planar2r/planar2r.urdf

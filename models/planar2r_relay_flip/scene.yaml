@@ -4,7 +4,7 @@
 # the shoulder and pad_b, so the token cannot go straight between pad_a and pad_c.
 # The opposite start of planar2r_relay: the arm starts folded at the right as there, but the
 # token starts on pad_c, at the left, and must end on pad_a.
-domain: ../domains/pads
+domain: pads
 robots:
   arm:
     urdf: ../robots/planar2r/planar2r.urdf

@@ -1,5 +1,5 @@
 # The UR5 with a suction tool (a frame 5 cm past tool0, declared here) moves a 5 cm box 40 cm.
-domain: ../domains/blocks
+domain: blocks
 robots:
   ur5:
     model: ur5

@@ -63,7 +63,10 @@ def domain_files(folder: Path) -> tuple[Path, Path]:
     import yaml
 
     domain = yaml.safe_load((folder / "scene.yaml").read_text()).get("domain", ".")
-    where = (folder / domain).resolve()
+    where = folder / domain
+    if not where.is_dir():  # a domain's name (`domain: blocks`): the copy in domains/ beside the problem
+        where = folder.parent / "domains" / domain
+    where = where.resolve()
     return where / "domain.pddl", where / "refinement.yaml"
 
 

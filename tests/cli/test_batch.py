@@ -77,7 +77,8 @@ def test_discovery_of_models_finds_exactly_the_bundled_problems() -> None:
     found = discover([str(MODELS)])
     names = [p.name for p in found.problems]
     bundled = {p.parent.name for p in MODELS.glob("*/problem.pddl") if (p.parent / "scene.yaml").is_file()}
-    readme = set(re.findall(r"^\| `(\w+)` \|", (REPO / "README.md").read_text(), re.MULTILINE))
+    table = (REPO / "README.md").read_text().split("## Bundled problems")[1].split("\n## ")[0]
+    readme = set(re.findall(r"^\| `(\w+)` \|", table, re.MULTILINE))
     assert len(names) == len(set(names)) and set(names) == bundled and len(readme) >= 9 and readme <= bundled
     assert {"seed_lab", "panda_tower4_blocked", "gantry_dual", "planar2r_relay_side"} <= bundled
     assert found.messages() == [f"{MODELS}/domains: no problem.pddl below it",

@@ -11,7 +11,8 @@ from lgp.errors import InputError
 from lgp.logic.pddl_reader import load_task, load_task_and_domain
 from lgp.logic.strips import Atom, Goal, Task
 
-SUPPORTED = "(lgp supports :strips, :typing, :negative-preconditions, :equality)"
+SUPPORTED = ("(lgp supports :strips, :typing, :equality, :action-costs and :negative-, :disjunctive-, "
+             ":existential-, :universal-, :quantified-preconditions)")
 
 
 def atoms(*texts: str) -> frozenset[Atom]:
@@ -92,7 +93,7 @@ MUTATIONS = [
      "syntax error: unexpected ':effect', expected a name, ')', '-' or '?'"),
     ("domain", ":strips :typing", ":strips :typing :foo", 3, "unknown requirement :foo"),
     ("domain", ":precondition (holding ?r ?o)", ":precondition (or (holding ?r ?o) (handempty ?r))", 17,
-     "'(or ...)' needs requirement :disjunctive-preconditions, which is not supported"),
+     "'(or ...)' needs requirement :disjunctive-preconditions in (:requirements ...)"),
     ("domain", ":precondition (holding ?r ?o)", ":precondition (holding ?r ?z)", 17,
      "undeclared variable ?z in action place"),
     ("domain", ":precondition (holding ?r ?o)", ":precondition (holding ?r)", 17,

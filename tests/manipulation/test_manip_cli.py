@@ -109,7 +109,8 @@ def test_unknown_robot_model_lists_the_known_ones(copy_problem: Callable[..., Pa
     scene = folder / "scene.yaml"
     replace_once(scene, "model: panda ", "model: pandaa ")
     err = assert_input_error(solve(folder, cwd=tmp_path), f"{scene}:5:", "'pandaa'")
-    assert "known: panda, ur5" in err
+    known = err.split("known: ")[1]
+    assert "panda" in known and "ur5" in known
 
 
 def _edited(name: str, old: str, new: str) -> Callable[[Callable[..., Path]], Path]:

@@ -21,7 +21,7 @@ from lgp.logic.strips import states_along
 from lgp.modes.modes import Mode
 from lgp.refinement.contacts import hand_free
 from lgp.refinement.layout import CheckPoint, Layout
-from lgp.refinement.pairs import mode_pairs
+from lgp.refinement.pairs import CONTACT, mode_pairs
 from lgp.refinement.program import build_program
 from lgp.solver import decode
 
@@ -266,12 +266,12 @@ def test_mode_pairs_of_the_lab(lab) -> None:  # type: ignore[no-untyped-def]
     excl = [hand_free(switches, modes, j) for j in range(3)]
     robot = {(LINK, DISC): (0.02, True), (LINK, TABLE): (0.02, True), (LINK, SHELF): (0.02, True)}
     # resting on the table (a region on the table's top, found under it: that pair is left out)
-    assert _pairs(w, modes[0], excl[0]) == robot | {(BOX, DISC): (0.0, False), (BOX, SHELF): (0.0, False)}
-    # held: the box keeps the margin from the disc, which is no support, and 0 from the supports
-    assert _pairs(w, modes[1], excl[1]) == robot | {(BOX, DISC): (0.02, True), (BOX, TABLE): (0.0, True),
-                                                    (BOX, SHELF): (0.0, True)}
+    assert _pairs(w, modes[0], excl[0]) == robot | {(BOX, DISC): (CONTACT, False), (BOX, SHELF): (CONTACT, False)}
+    # held: the box keeps the margin from the disc, which is no support, and the contact bound from the supports
+    assert _pairs(w, modes[1], excl[1]) == robot | {(BOX, DISC): (0.02, True), (BOX, TABLE): (CONTACT, True),
+                                                    (BOX, SHELF): (CONTACT, True)}
     # resting on the shelf
-    assert _pairs(w, modes[2], excl[2]) == robot | {(BOX, DISC): (0.0, False), (BOX, TABLE): (0.0, False)}
+    assert _pairs(w, modes[2], excl[2]) == robot | {(BOX, DISC): (CONTACT, False), (BOX, TABLE): (CONTACT, False)}
     # not free, the hand keeps the margin from the box
     assert _pairs(w, modes[0], set())[(LINK, BOX)] == (0.02, True)
     assert mode_pairs(w, modes[1], excl[1], 0.02) == mode_pairs(w, modes[1], excl[1], 0.02)  # deterministic
@@ -288,8 +288,8 @@ def test_mode_pairs_with_a_body_support(make_lab: Callable[..., Path]) -> None:
     held = Mode((("box", "r"),), ())
     slabs = {(LINK, TABLE): (0.02, True), (LINK, SHELF): (0.02, True)}
     assert _pairs(world, on_disc, set()) == slabs | {(LINK, DISC): (0.02, True), (LINK, BOX): (0.02, True),
-                                                     (BOX, TABLE): (0.0, False), (BOX, SHELF): (0.0, False)}
+                                                     (BOX, TABLE): (CONTACT, False), (BOX, SHELF): (CONTACT, False)}
     assert _pairs(world, held, {("r", "box")}) == slabs | {(LINK, DISC): (0.02, True),
-                                                           (BOX, DISC): (0.0, True),
-                                                           (BOX, TABLE): (0.0, True),
-                                                           (BOX, SHELF): (0.0, True)}
+                                                           (BOX, DISC): (CONTACT, True),
+                                                           (BOX, TABLE): (CONTACT, True),
+                                                           (BOX, SHELF): (CONTACT, True)}

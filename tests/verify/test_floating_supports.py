@@ -23,14 +23,13 @@ GOAL = "goal: {region: [0.45, 0.15, 0.55, 0.25], height: 0.0}"
 
 
 def problem_with_goal(tmp_path: Path, goal: str) -> Path:
-    """models/panda_pick_place copied to tmp_path (the domain path made absolute), its
-    support `goal` declared as `goal` (a YAML flow mapping)."""
+    """models/panda_pick_place copied to tmp_path (its scene names the bundled domain, so the
+    copy loads anywhere), its support `goal` declared as `goal` (a YAML flow mapping)."""
     folder = tmp_path / "pick_place"
     shutil.copytree(PICK_PLACE, folder)
     scene = folder / "scene.yaml"
     text = scene.read_text()
-    assert "domain: ../domains/blocks" in text and GOAL in text
-    text = text.replace("domain: ../domains/blocks", f"domain: {MODELS / 'domains' / 'blocks'}")
+    assert "domain: blocks" in text and GOAL in text
     scene.write_text(text.replace(GOAL, f"goal: {goal}"))
     return folder
 

@@ -195,8 +195,8 @@ def test_a_box_placed_beside_the_table(verify, pick_place_result) -> None:  # ty
 
 
 def problem_copy(tmp_path: Path, goal: str) -> Path:
-    """models/panda_pick_place copied to tmp_path, its domain path made absolute and its goal
-    support declared as `goal` (YAML flow mapping)."""
+    """models/panda_pick_place copied to tmp_path (its scene names the bundled domain) with its
+    goal support declared as `goal` (YAML flow mapping)."""
     import shutil
 
     folder = tmp_path / "pick_place"
@@ -204,8 +204,7 @@ def problem_copy(tmp_path: Path, goal: str) -> Path:
     scene = folder / "scene.yaml"
     text = scene.read_text()
     old_goal = "goal: {region: [0.45, 0.15, 0.55, 0.25], height: 0.0}"
-    assert "domain: ../domains/blocks" in text and old_goal in text
-    text = text.replace("domain: ../domains/blocks", f"domain: {MODELS / 'domains' / 'blocks'}")
+    assert "domain: blocks" in text and old_goal in text
     scene.write_text(text.replace(old_goal, f"goal: {goal}"))
     return folder
 

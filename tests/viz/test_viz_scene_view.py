@@ -68,7 +68,7 @@ def test_rotated_object_pose() -> None:
     [
         (lambda r: r["trajectory"].update(q=[[0.0, 0.0, 0.0]] * 31), "have nq=2"),
         (lambda r: r["trajectory"].update(t=[0.0, 1.0]), "t has shape"),
-        (lambda r: r["robots"]["point"].update(model="nao"), "unknown robot 'nao'; known: panda"),
+        (lambda r: r["robots"]["point"].update(model="nao"), "unknown robot 'nao'; known: .*panda"),
         (lambda r: r["robots"]["point"].update(model="/nowhere/r.urdf"), "not found"),
         (lambda r: r["robots"]["point"].update(joints=["x", "z"]), "do not match"),
         (lambda r: r["objects"]["box"].update(frames=[[0, 0, 0, 0, 0, 0, 1]] * 2), "2 frames for 31"),

@@ -1,7 +1,8 @@
 ; Blocks on regions of the ground, moved by a gantry with a parallel gripper (after PDDLStream's
 ; continuous_tamp). Regions carry any number of blocks: whether another fits is geometry's question.
+; :disjunctive-preconditions lets a problem's goal say "in red or in green" (gantry_dual).
 (define (domain gantry)
-  (:requirements :strips :typing :negative-preconditions)
+  (:requirements :strips :typing :negative-preconditions :disjunctive-preconditions)
   (:types robot block region)
   (:predicates
     (handempty ?r - robot)

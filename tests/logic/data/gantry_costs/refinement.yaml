@@ -1,4 +1,4 @@
-# As models/domains/gantry; accept-red and accept-green have no entry: purely symbolic steps.
+# pick closes the fingers on a block from above; place sets it down inside a region.
 actions:
   pick: {switch: grasp, robot: "?r", object: "?b", support: "?s", grasp: top}
   place: {switch: release, robot: "?r", object: "?b", support: "?s", placement: region}

@@ -1,3 +1,5 @@
+; The hand compilation of models/gantry_dual's disjunctive goal, from before lgp read (or ...)
+; (tests/logic/test_logic_formulas.py compares the two).
 ; The gantry domain with the disjunctive goal "a block in red OR in green", compiled by hand into
 ; STRIPS: two purely symbolic actions (no mode switch in refinement.yaml) make (done) true once
 ; a (wanted ?b) block stands in red or in green.
