@@ -266,12 +266,15 @@ def test_mode_pairs_of_the_lab(lab) -> None:  # type: ignore[no-untyped-def]
     excl = [hand_free(switches, modes, j) for j in range(3)]
     robot = {(LINK, DISC): (0.02, True), (LINK, TABLE): (0.02, True), (LINK, SHELF): (0.02, True)}
     # resting on the table (a region on the table's top, found under it: that pair is left out)
-    assert _pairs(w, modes[0], excl[0]) == robot | {(BOX, DISC): (CONTACT, False), (BOX, SHELF): (CONTACT, False)}
-    # held: the box keeps the margin from the disc, which is no support, and the contact bound from the supports
+    resting = {(BOX, DISC): (CONTACT, False), (BOX, SHELF): (CONTACT, False)}
+    assert _pairs(w, modes[0], excl[0]) == robot | resting
+    # held: the box keeps the margin from the disc, which is no support, and the contact bound
+    # from the supports
     assert _pairs(w, modes[1], excl[1]) == robot | {(BOX, DISC): (0.02, True), (BOX, TABLE): (CONTACT, True),
                                                     (BOX, SHELF): (CONTACT, True)}
     # resting on the shelf
-    assert _pairs(w, modes[2], excl[2]) == robot | {(BOX, DISC): (CONTACT, False), (BOX, TABLE): (CONTACT, False)}
+    on_shelf = {(BOX, DISC): (CONTACT, False), (BOX, TABLE): (CONTACT, False)}
+    assert _pairs(w, modes[2], excl[2]) == robot | on_shelf
     # not free, the hand keeps the margin from the box
     assert _pairs(w, modes[0], set())[(LINK, BOX)] == (0.02, True)
     assert mode_pairs(w, modes[1], excl[1], 0.02) == mode_pairs(w, modes[1], excl[1], 0.02)  # deterministic
@@ -279,7 +282,7 @@ def test_mode_pairs_of_the_lab(lab) -> None:  # type: ignore[no-untyped-def]
 
 def test_mode_pairs_with_a_body_support(make_lab: Callable[..., Path]) -> None:
     """A support that is a body's top: resting on it excludes the pair; held, the object keeps
-    only 0 from it (it must come down onto it), and the robot still keeps the margin."""
+    only the contact bound from it (it must come down onto it), and the robot still keeps the margin."""
     lab = make_lab()
     scene = lab / "scene.yaml"
     scene.write_text(scene.read_text().replace("supports:\n", "supports:\n  disc_top: {body: disc}\n"))
@@ -287,8 +290,9 @@ def test_mode_pairs_with_a_body_support(make_lab: Callable[..., Path]) -> None:
     on_disc = Mode((), (("box", "disc_top"),))
     held = Mode((("box", "r"),), ())
     slabs = {(LINK, TABLE): (0.02, True), (LINK, SHELF): (0.02, True)}
-    assert _pairs(world, on_disc, set()) == slabs | {(LINK, DISC): (0.02, True), (LINK, BOX): (0.02, True),
-                                                     (BOX, TABLE): (CONTACT, False), (BOX, SHELF): (CONTACT, False)}
+    assert _pairs(world, on_disc, set()) == slabs | {
+        (LINK, DISC): (0.02, True), (LINK, BOX): (0.02, True),
+        (BOX, TABLE): (CONTACT, False), (BOX, SHELF): (CONTACT, False)}
     assert _pairs(world, held, {("r", "box")}) == slabs | {(LINK, DISC): (0.02, True),
                                                            (BOX, DISC): (CONTACT, True),
                                                            (BOX, TABLE): (CONTACT, True),
