@@ -57,6 +57,9 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--html", help="write a self-contained meshcat animation here (unsolved: best attempt)")
     s.add_argument("--show", action="store_true", help="then show it in a live meshcat viewer until Ctrl-C")
     s.add_argument("--seed", type=int, default=0, help="seed of the warm-start noise (≥ 0)")
+    s.add_argument("--action-cost-weight", type=float, default=1.0,
+                   help="weight of the domain's action costs (:action-costs) in the ranking cost, beside the "
+                        "path cost (so a user can prefer fewer actions)")
     s.add_argument("--save-skeleton", help="write the skeleton found to this skeleton file")
     s.add_argument("--max-length", type=int, help="longest skeleton searched (default: shortest plan + 4)")
     s.add_argument("--max-open", type=int, default=100_000, help="cap on open search nodes (bounds memory)")
@@ -176,7 +179,8 @@ def _solve(args: argparse.Namespace) -> int:
     options = lgp.SolveOptions(budget_s=args.budget, top_k=args.top_k, seed=args.seed,
                                max_length=args.max_length, max_open=args.max_open,
                                prefix_bounds=args.prefix_bounds, max_memory_gb=args.max_memory,
-                               max_states=args.max_states, nlp=nlp)
+                               max_states=args.max_states, nlp=nlp,
+                               action_cost_weight=args.action_cost_weight)
     for out in (args.json, args.html, args.save_skeleton):
         _check_writable(out)
     problem = lgp.load(args.problem or DEFAULT_PROBLEM)

@@ -30,7 +30,7 @@ def check_names(task: Task, scene: Scene, refinement: Refinement, doc: YamlDoc) 
         if s.body is not None and s.body not in kinds["object"] | {b.name for b in scene.obstacles}:
             raise doc.error(f"body {s.body!r} is no obstacle or object of the scene",
                             "supports", s.name, "body")
-    for atom in sorted(task.init | task.goal.pos | task.goal.neg):
+    for atom in sorted(task.init | task.goal.atoms()):
         decl = refinement.fluents.get(atom.predicate)
         if decl is None:
             continue
@@ -46,9 +46,11 @@ def check_names(task: Task, scene: Scene, refinement: Refinement, doc: YamlDoc) 
 
 def _mentioned(task: Task) -> Iterable[Atom]:
     """Every atom of the task: its initial state, goal and ground actions."""
-    yield from task.init | task.goal.pos | task.goal.neg
+    yield from task.init | task.goal.atoms()
     for a in task.actions:
         yield from a.pre | a.pre_neg | a.add | a.delete
+        for d in a.alternatives:
+            yield from d.pos | d.neg
 
 
 def check_configurations(task: Task, scene: Scene, refinement: Refinement, doc: YamlDoc) -> None:

@@ -70,10 +70,16 @@ def check_start(problem: Problem) -> None:
 
 def floating_goal(problem: Problem) -> str:
     """Why the goal cannot hold geometrically because a support it names floats ('' if none does):
-    a region with no body's top face under it, or a height its body's top face does not have."""
+    a region with no body's top face under it, or a height its body's top face does not have.
+    A goal with alternatives floats only when every alternative needs a floating support."""
+    whys = [_floating(problem, d.pos) for d in problem.task.goal.disjuncts]
+    return "" if any(not why for why in whys) else whys[0]
+
+
+def _floating(problem: Problem, atoms: frozenset) -> str:
     from lgp.verify.supports import declared, floating
 
-    for atom in sorted(problem.task.goal.pos, key=str):
+    for atom in sorted(atoms, key=str):
         role = fluent_roles(problem.refinement, atom)
         decl = declared(problem.scene, role.get("support", "")) if role.get("meaning") == "on" else None
         why = floating(problem.scene, decl, problem.tolerances) if decl is not None else None
