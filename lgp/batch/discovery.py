@@ -36,7 +36,7 @@ def discover(paths: list[str]) -> Discovery:
     found = Discovery()
     seen: set[Path] = set()
     for given in paths:
-        p = Path(given)
+        p = _bundled(Path(given))
         if not p.exists():
             raise InputError(p, "no such file or folder")
         problems, skipped = _file(p) if p.is_file() else _folder(p, set())
@@ -47,6 +47,18 @@ def discover(paths: list[str]) -> Discovery:
                 found.problems.append(problem)
     found.problems.sort()
     return found
+
+
+def _bundled(p: Path) -> Path:
+    """`p`, or when no such path exists, the bundled models (`models`) or a bundled problem by
+    name (`panda_tower3`), so that `lgp batch models` works from an installed wheel too."""
+    from lgp import bundled
+
+    if p.exists() or len(p.parts) != 1:
+        return p
+    if p.name == "models":
+        return bundled.models_dir()
+    return bundled.problem_folder(p.name) or p
 
 
 def problem_key(path: Path) -> Path:
