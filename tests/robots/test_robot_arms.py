@@ -3,13 +3,15 @@ in a goal region: a scene written for it (tests/robots/arm_scenes.py), solved by
 within 30 s, certified, and re-checked from its result JSON by tests/outside/recheck.py (which
 imports nothing from lgp, so it checks the tool frames the JSON declares too).
 
-An arm that cannot is listed in EXPECTED_FAILURES with why; its test checks that it still fails
-for that reason (a fixed cause makes the test fail: remove the entry) and is then an xfail.
+An arm that cannot is listed in EXPECTED_FAILURES with why; its test checks that it fails for
+that reason (a strict entry that solves makes the test fail: remove the entry) and is then an
+xfail.
 """
 
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -53,14 +55,27 @@ _TILTED = ("5 DoF whose pan axis is {tilt} rad off vertical (URDF rpy {rpy}): no
            "(violated by ~5e-6; IPOPT: Infeasible_Problem_Detected); with them within 1e-4 both SO "
            "arms solve in < 2 s")
 
-#: arm -> (what its failure reason says, why): causes outside the arm's description in lgp
-EXPECTED_FAILURES: dict[str, tuple[str, str]] = {
-    "kinova": ("no rotation",
-               ("3 continuous joints, each a (cos θ, sin θ) pair: the path program lets them leave the unit "
-                "circle (and OMPL does not plan them), so the certificate refuses the trajectory: "
-                "b1's frame is no rotation")),
-    "so100": ("grasp_down", _TILTED.format(tilt="6.3e-6", rpy="1.57079")),
-    "so101": ("grasp_down", _TILTED.format(tilt="2.7e-6", rpy="3.14159, 1.5708")),
+
+@dataclass(frozen=True)
+class Failure:
+    """Why an arm cannot pick and place today: `says` is in the solve's reason. `strict`: it
+    always fails (a solve means the cause is gone); else IPOPT may find its way round it on some
+    runs (the same solve went either way with the state other tests left in the process), and
+    a solve must then pass every check."""
+
+    says: str
+    why: str
+    strict: bool = True
+
+
+#: arms that cannot pick and place today, for causes outside their description in lgp
+EXPECTED_FAILURES: dict[str, Failure] = {
+    "kinova": Failure("no rotation",
+                      "3 continuous joints, each a (cos θ, sin θ) pair: the path program lets them leave "
+                      "the unit circle (and OMPL does not plan them), so the certificate refuses the "
+                      "trajectory: b1's frame is no rotation"),
+    "so100": Failure("grasp_down", _TILTED.format(tilt="6.3e-6", rpy="1.57079"), strict=False),
+    "so101": Failure("grasp_down", _TILTED.format(tilt="2.7e-6", rpy="3.14159, 1.5708"), strict=False),
 }
 
 
@@ -86,10 +101,10 @@ def test_arm_picks_and_places(name: str, tmp_path: Path) -> None:
     t0 = time.perf_counter()
     result = lgp.solve(problem, options)
     took = time.perf_counter() - t0
-    if expected is not None:
+    if expected is not None and (expected.strict or result.status != "solved"):
         assert result.status != "solved", f"{name} now solves: remove it from EXPECTED_FAILURES"
-        assert expected[0] in result.reason, result.reason
-        pytest.xfail(f"{name}: {expected[1]}")
+        assert expected.says in result.reason, result.reason
+        pytest.xfail(f"{name}: {expected.why}")
     assert result.status == "solved", result.reason
     best = result.best
     assert best is not None and best.certificate is not None and best.certificate.ok, best
