@@ -11,7 +11,7 @@ three, where b3 sits near the workspace's edge.) No joint moves more than MAX_JO
 these steps.
 For robot r, at that point i, with (R, p) the gripper pose and Δ = R_kᵀ (p_i − p_k):
 
-    |Δ_x|, |Δ_y| ≤ AXIS_TOLERANCE [m],   −Δ_z ∈ [min(MIN_DISTANCE, d), d] [m],
+    Δ_x = Δ_y = 0 [m],   −Δ_z ∈ [min(MIN_DISTANCE, d), d] [m],
     |½ vee(R_kᵀ R_i − R_iᵀ R_k)| ≤ ANGLE [rad] per axis
 
 (a range, not d itself: under a low ceiling the hand backs off as far as there is room). Rows no
@@ -37,12 +37,6 @@ from lgp.refinement.layout import Layout
 ANGLE = 0.02
 #: steps per action below which there is no room for an approach point
 MIN_STEPS = 3
-#: how far the approach may drift off the axis [m]: a straight line within a few millimetres
-#: (the certificate judges every contact anyway). Exactly on the axis, these equalities beside
-#: the hand's collision rows stalled IPOPT: measured on panda_tower4_blocked, seed 0, the
-#: path's first solve took 300 iterations (dual infeasibility up to 3e9), with ±2 mm 48;
-#: seeds 1 and 2, uncertified before, are certified
-AXIS_TOLERANCE = 0.002
 #: the shortest approach the path may take [m]
 MIN_DISTANCE = 0.01
 #: the most any joint may move on an approach step [rad or m]: a few centimetres of straight
@@ -106,7 +100,7 @@ def approach_rows(
     vee = 0.5 * ca.vertcat(turn[2, 1], turn[0, 2], turn[1, 0])
     delta = (p_i - p_k) if a.up else -(r_k.T @ (p_i - p_k))  # along +z of the world, or −z_g
     dq = joints_at(a.robot, a.point) - joints_at(a.robot, a.keyframe)
-    return [(f"{a.name}.axis", delta[:2], np.full(2, -AXIS_TOLERANCE), np.full(2, AXIS_TOLERANCE)),
+    return [(f"{a.name}.axis", delta[:2], np.zeros(2), np.zeros(2)),
             (f"{a.name}.back", delta[2], np.array([min(MIN_DISTANCE, a.distance)]), np.array([a.distance])),
             (f"{a.name}.turn", vee, np.full(3, -ANGLE), np.full(3, ANGLE)),
             (f"{a.name}.joints", dq, np.full(dq.shape[0], -MAX_JOINT_STEP),

@@ -19,7 +19,6 @@ from lgp.logic.skeletons import Skeleton
 from lgp.modes.modes import Mode, Switch, fluent_roles
 from lgp.modes.trajectory import Trajectory
 from lgp.problem import Problem
-from lgp.refinement.approach_start import approach_start
 from lgp.refinement.blame import action_violations, collision_context
 from lgp.refinement.layout import Layout
 from lgp.refinement.named_rows import NamedRows
@@ -298,7 +297,6 @@ def _path_solution(problem: Problem, bound: KeyframeBound, options: RefineOption
         start = homotopy_start(problem, bound, start, options.seed, deadline)
     layout = Layout(len(skeleton), opts.steps, opts.substeps, approach_checks(len(skeleton), opts.steps))
     switches, modes = problem.modes(skeleton)
-    start = approach_start(world, layout, modes, switches, start, dict(problem.refinement.approach))
     x0 = _perturbed(world, start, skeleton_rng(skeleton, options.seed + 1))
     # the approach rows take path points only: the same for every densified layout, built once
     checkpoint("the approach rows")

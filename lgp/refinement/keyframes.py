@@ -18,6 +18,7 @@ import numpy as np
 from lgp.geometry.pose import Pose, compose
 from lgp.geometry.scene import Body, Scene
 from lgp.geometry.world import World
+from lgp.modes.declaration import FIXED_GRASPS, GraspRanges
 from lgp.modes.modes import Mode
 
 Rows = list[tuple[str, Any, np.ndarray, np.ndarray]]
@@ -48,10 +49,22 @@ def surface(scene: Scene, support: str) -> Surface:
 @dataclass(frozen=True)
 class Hand:
     """What a grasp needs to know of a gripper: how far below the grasped face its frame sits
-    (`depth` [m], None = at the object's centre) and its widest opening `max_open` [m]."""
+    (`depth` [m], None = at the object's centre), its widest opening `max_open` [m], whether it
+    has `fingers` (a suction tool has none: it holds at its face), and where along the object it
+    may hold it (`ranges`, the declaration's; None: at one point, the centre height of a side
+    grasp and `depth` of a top grasp)."""
 
     depth: float | None = None
     max_open: float = float("inf")
+    ranges: GraspRanges | None = None
+    fingers: bool = True
+
+    def heights(self, kind: str, obj: Body) -> tuple[float, float]:
+        """The range [m] of the gripper frame's height above `obj`'s centre (object z) a `kind`
+        grasp (side or top) allows."""
+        span = (self.ranges or FIXED_GRASPS).frame_heights(kind, obj.half_height(), self.depth, self.fingers)
+        assert span is not None, kind
+        return span
 
 
 def grasp_residuals(kind: str, r_rel: Any, p_rel: Any, obj: Body, hand: Hand) -> Rows:
@@ -59,26 +72,28 @@ def grasp_residuals(kind: str, r_rel: Any, p_rel: Any, obj: Body, hand: Hand) ->
     frame: r_rel = R_bᵀ R_g, p_rel = R_bᵀ (p_g − p_b). Works on casadi and numpy alike.
 
     point: the gripper point on the object's vertical axis, inside it.
-    top:   gripper z down along −z_b, its frame `depth` below the top face on the axis,
-           fingers (closing along y_g) across the x or the y faces, whichever fit (a round
-           body: at any angle).
+    top:   gripper z down along −z_b, its frame on the axis at a depth below the top face within
+           the hand's range (`Hand.heights`), fingers (closing along y_g) across the x or the y
+           faces, whichever fit (a round body: at any angle).
     side:  gripper z horizontal along a face normal (a round body: any horizontal
-           direction), x_g vertical, frame at the centre height `depth` inside the face;
-           fingers across the horizontal faces.
+           direction), x_g vertical, frame `depth` inside the face at a height within the
+           hand's range; fingers across the horizontal faces.
+    The free offset (the height, the depth) is the z entry of `grasp_at`, a range row (lb < ub)
+    where the range is not one point; its x and y entries are equalities.
     """
     cat = _cat(p_rel)
     if kind == "point":
         h = obj.half_height()
         return [("grasp_point", p_rel, np.array([0.0, 0.0, -h]), np.array([0.0, 0.0, h]))]
     sx, sy = _extents(obj)
+    lo, hi = hand.heights(kind, obj)
+    at_lo, at_hi = np.array([0.0, 0.0, lo]), np.array([0.0, 0.0, hi])
     if kind == "top":
-        h = obj.half_height()
-        offset = 0.0 if hand.depth is None else h - hand.depth
         fingers = _fit_rows(cat, r_rel[0, 1], sx, sy, hand.max_open) if _round(obj) else \
             _finger_rows(cat, r_rel[0, 1], r_rel[1, 1], sx, sy, hand.max_open)  # a round body: any angle
         down = cat(r_rel[0, 2], r_rel[1, 2], r_rel[2, 2])
         return [("grasp_down", down, np.array([0, 0, -np.inf]), np.array([0, 0, -0.5])),
-                ("grasp_at", p_rel - _vec(cat, 0.0, 0.0, offset), np.zeros(3), np.zeros(3))] + fingers
+                ("grasp_at", p_rel, at_lo, at_hi)] + fingers
     a0, a1 = r_rel[0, 2], r_rel[1, 2]  # approach direction z_g in the object frame
     half = a0 * a0 * sx / 2 + a1 * a1 * sy / 2
     inside = 0.0 if hand.depth is None else half - hand.depth
@@ -86,7 +101,7 @@ def grasp_residuals(kind: str, r_rel: Any, p_rel: Any, obj: Body, hand: Hand) ->
     face = a0 * a1 if sx == sy else (a0 if sx < sy else a1)
     faces = [] if _round(obj) else [("grasp_face", cat(face), np.zeros(1), np.zeros(1))]  # round: any azimuth
     return [("grasp_level", cat(r_rel[2, 2], r_rel[2, 1]), np.zeros(2), np.zeros(2))] + faces + \
-        [("grasp_at", p_rel + inside * r_rel[:, 2], np.zeros(3), np.zeros(3))] + \
+        [("grasp_at", p_rel + inside * r_rel[:, 2], at_lo, at_hi)] + \
         _fit_rows(cat, a0, sx, sy, hand.max_open)
 
 
@@ -130,10 +145,6 @@ def _cat(like: Any) -> Any:
     if isinstance(like, np.ndarray):
         return lambda *v: np.array([float(np.asarray(x).ravel()[0]) for x in v])
     return ca.vertcat
-
-
-def _vec(cat: Any, *v: float) -> Any:
-    return cat(*v) if cat is ca.vertcat else np.array(v)
 
 
 def grasp_rows(name: str, kind: str, gripper: Pose, obj: Body, obj_pose: Pose, hand: Hand) -> Rows:
