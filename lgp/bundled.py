@@ -69,3 +69,18 @@ def domain_folder(name: str) -> Path | None:
     if not is_name(name) or name not in domain_names():
         return None
     return models_dir() / "domains" / name
+
+
+def robot_file(name: str, suffix: str) -> Path | None:
+    """The bundled robot description `name` + `suffix` (`point_xy` + `.urdf`:
+    models/robots/point_xy/point_xy.urdf), None if there is none."""
+    if not is_name(name):
+        return None
+    stem = name.removesuffix(suffix)
+    found = sorted((models_dir() / "robots").glob(f"*/{stem}{suffix}"))
+    return found[0] if found else None
+
+
+def robot_names() -> list[str]:
+    """The bundled robot descriptions by name (their URDF files' stems)."""
+    return sorted(p.stem for p in (models_dir() / "robots").glob("*/*.urdf"))

@@ -7,7 +7,11 @@ tolerances and the solve options; the scene's named configurations (`configurati
 keyframe, the ones its state puts robots at (`trajectory.at`: `[[robot, configuration], ...]`,
 met within `tolerances.configuration`, max-norm). The solution and each candidate say which
 goal disjunct their skeleton meets (`goal_met`, PDDL text), and their `action_cost`
-(:action-costs) beside the path's `cost` (and, with the options, `ranking_cost`). Lengths in
+(:action-costs) beside the path's `cost` (and, with the options, `ranking_cost`). The grasps'
+declared ranges (`grasps`: `{side: {height: [lo, hi]}, top: {depth: [lo, hi] | null}}`, as in
+refinement.yaml) and, per hold of a side or top grasp, `frame_height` `[lo, hi]` [m]: where the
+gripper frame's origin may lie above the object's centre along the object's z axis (what the
+ranges mean for that object and robot, lgp.modes.declaration.GraspRanges). Lengths in
 metres, poses `[x, y, z, qx, qy, qz, qw]`, path intervals `[from, to]` are inclusive path point
 indices.
 """
@@ -129,7 +133,25 @@ def _objects(problem: Problem, sol: Solution) -> dict[str, Any]:
         out[b.name] = {"shape": b.shape, "size": list(b.size), "movable": frames is not None, "frames": poses}
         if frames is not None:
             out[b.name] |= _held_and_rests(sol, b.name)
+            for hold in out[b.name]["held"]:
+                hold |= _frame_height(problem, b.name, hold)
     return out
+
+
+def _frame_height(problem: Problem, obj: str, hold: dict[str, Any]) -> dict[str, Any]:
+    """`{"frame_height": [lo, hi]}` [m] of a side or top grasp's hold ({} for a `point` grasp):
+    the gripper frame's range of heights above the object's centre, along its z axis."""
+    robot = problem.world.robots[hold["robot"]]
+    span = problem.refinement.grasps.frame_heights(hold["grasp"], problem.scene.body(obj).half_height(),
+                                                   robot.spec.grasp_depth, bool(robot.finger_idx))
+    return {} if span is None else {"frame_height": [round(float(v), 9) for v in span]}
+
+
+def _grasps(problem: Problem) -> dict[str, Any]:
+    """The declared grasp ranges, keyed as refinement.yaml's `grasps`."""
+    ranges = problem.refinement.grasps
+    return {"side": {"height": list(ranges.side_height)},
+            "top": {"depth": None if ranges.top_depth is None else list(ranges.top_depth)}}
 
 
 def _supports(problem: Problem) -> dict[str, Any]:
@@ -222,7 +244,7 @@ def result_dict(problem: Problem, result: Result, options: Any = None) -> dict[s
                            "candidates": [_candidate(c, problem.task.goal) for c in result.candidates],
                            "search": result.search,
                            "supports": _supports(problem), "tolerances": _tolerances(problem),
-                           "configurations": _configurations(problem)}
+                           "configurations": _configurations(problem), "grasps": _grasps(problem)}
     if options is not None:
         out |= _options(options)
     best = result.best

@@ -23,6 +23,13 @@ GRASP_KINDS = ("point", "top", "side")
 APPROACH: dict[str, float] = {"point": 0.0, "top": 0.05, "side": 0.05}
 #: grasp kinds whose gripper lies inside the object (it may overlap it near the keyframe)
 ENCLOSING_GRASPS = ("point",)
+#: the free offset of each grasp kind that `grasps:` in refinement.yaml bounds (issue 10), the
+#: optimiser choosing it within the range: a side grasp's `height`, a top grasp's `depth`
+#: (GraspRanges). The approach, for both, is along the gripper's axis z_g (`approach`)
+GRASP_OFFSETS: dict[str, str] = {"side": "height", "top": "depth"}
+#: a side grasp's default height range: fractions of the object's half height about its centre
+#: (the middle half of its height)
+SIDE_HEIGHT = (-0.5, 0.5)
 #: how a released object rests; `stack` = centred on the box below within `stack_tolerance`
 PLACEMENT_KINDS = ("region", "stack")
 #: geometric meanings of predicates, with their argument roles in order; `at(r, c)`: robot r's
@@ -63,9 +70,51 @@ class FluentDecl:
 
 
 @dataclass(frozen=True)
+class GraspRanges:
+    """Where along an object's vertical axis z_b a grasp may hold it: the gripper frame's offset
+    there is a decision of the optimiser within these ranges, and the certificate accepts a grip
+    anywhere within them (and refuses one outside).
+
+    side_height: a side grasp's gripper frame above the object's centre, as fractions (lo, hi) of
+        its half height, in [−1, 1] (−1: level with its bottom face, 1: its top face); fractions
+        are scale-free: one range serves a 3 cm and a 30 cm box;
+    top_depth: a top grasp's gripper frame below the object's top face (lo, hi) [m], cut at its
+        bottom face; None: the robot's `grasp_depth` (the object's centre for a robot without
+        one). A tool without fingers (suction) holds at the face it touches: its depth is its
+        own `grasp_depth` whatever the range says.
+    """
+
+    side_height: tuple[float, float] = SIDE_HEIGHT
+    top_depth: tuple[float, float] | None = None
+
+    def frame_heights(self, kind: str, half_height: float, robot_depth: float | None,
+                      fingers: bool = True) -> tuple[float, float] | None:
+        """The range (lo, hi) [m] of the gripper frame's height above the object's centre, along
+        its z axis, that a `kind` grasp of an object `half_height` [m] high by a robot with
+        `robot_depth` (its grasp_depth [m], None: the centre) and `fingers` (or not) allows;
+        None for a kind without such a range (`point`: anywhere on the axis inside the object)."""
+        if kind == "side":
+            return self.side_height[0] * half_height, self.side_height[1] * half_height
+        if kind != "top":
+            return None
+        fixed = half_height if robot_depth is None else robot_depth
+        lo, hi = self.top_depth if self.top_depth is not None and fingers else (fixed, fixed)
+        lo, hi = (min(max(d, 0.0), 2 * half_height) for d in (lo, hi))
+        return half_height - hi, half_height - lo
+
+
+#: the ranges where refinement.yaml declares none
+DEFAULT_GRASPS = GraspRanges()
+#: the ranges of a grasp held at one point (the grasps before issue 10): a side grasp at the
+#: object's centre height, a top grasp at the robot's grasp_depth
+FIXED_GRASPS = GraspRanges(side_height=(0.0, 0.0))
+
+
+@dataclass(frozen=True)
 class Refinement:
-    """The whole declaration: switches by schema name, fluent meanings by predicate, and the
-    predicates declared symbolic-only (`symbolic`: no geometric meaning, on purpose)."""
+    """The whole declaration: switches by schema name, fluent meanings by predicate, the
+    predicates declared symbolic-only (`symbolic`: no geometric meaning, on purpose) and where
+    along an object its grasps may hold it (`grasps`)."""
 
     switches: dict[str, SwitchDecl]
     fluents: dict[str, FluentDecl]
@@ -73,6 +122,7 @@ class Refinement:
     approach: tuple[tuple[str, float], ...] = tuple(APPROACH.items())
     symbolic: tuple[str, ...] = ()
     configuration_tolerance: float = CONFIGURATION_TOLERANCE
+    grasps: GraspRanges = DEFAULT_GRASPS
 
     def approach_of(self, grasp: str) -> float:
         """Pre-grasp / post-release distance [m] of a grasp kind."""

@@ -16,13 +16,14 @@ from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 from lgp.logic.strips import Action, Atom, State
-from lgp.modes.declaration import FREE_MOTIONS, Refinement
+from lgp.modes.declaration import DEFAULT_GRASPS, FREE_MOTIONS, GraspRanges, Refinement
 
 
 @dataclass(frozen=True)
 class Switch:
     """A ground mode switch: action `action` grasps, releases or hands over `object` at its
-    keyframe; a handover's `robot` gives it to `to`, who holds it with `grasp`."""
+    keyframe; a handover's `robot` gives it to `to`, who holds it with `grasp`, anywhere within
+    the declaration's `grasps` ranges."""
 
     action: Action
     kind: str
@@ -32,6 +33,7 @@ class Switch:
     grasp: str
     placement: str
     to: str | None = None
+    grasps: GraspRanges = DEFAULT_GRASPS
 
     @property
     def taker(self) -> str | None:
@@ -81,7 +83,8 @@ def ground_switch(refinement: Refinement, action: Action, params: tuple[str, ...
     robot = value[decl.robot] if decl.robot else default_robot
     support = value[decl.support] if decl.support else None
     to = value[decl.to] if decl.to else None
-    return Switch(action, decl.kind, robot, value[decl.object], support, decl.grasp, decl.placement, to)
+    return Switch(action, decl.kind, robot, value[decl.object], support, decl.grasp, decl.placement, to,
+                  refinement.grasps)
 
 
 def initial_mode(refinement: Refinement, s0: State, objects: list[str]) -> Mode:

@@ -1,4 +1,14 @@
-"""Reading a domain's `refinement.yaml` into a `Refinement`, checked against the domain."""
+"""Reading a domain's `refinement.yaml` into a `Refinement`, checked against the domain.
+
+`grasps:` bounds the free offset of each grasp kind (lgp.modes.declaration.GraspRanges):
+
+    grasps:
+      side: {height: [-0.5, 0.5]}   # fractions of the object's half height about its centre, in [-1, 1]
+      top:  {depth: [0.01, 0.04]}   # [m] of the gripper frame below the top face (default: the robot's
+                                    # grasp_depth; a suction tool always holds at its face)
+
+The approach of either kind is along the gripper's axis z_g, by `approach` [m].
+"""
 
 from __future__ import annotations
 
@@ -9,20 +19,24 @@ from lgp.input_files import MAX_TOLERANCE
 from lgp.modes.declaration import (
     APPROACH,
     CONFIGURATION_TOLERANCE,
+    DEFAULT_GRASPS,
     FREE_MOTIONS,
     GRASP_KINDS,
+    GRASP_OFFSETS,
     MEANINGS,
     PLACEMENT_KINDS,
     SWITCH_KINDS,
     FluentDecl,
+    GraspRanges,
     Refinement,
     SwitchDecl,
 )
-from lgp.problem.values import known_keys, number
+from lgp.problem.values import known_keys, number, numbers
 from lgp.problem.yaml_file import YamlDoc, shown
 
 #: every key of the file
-TOP_KEYS = ("actions", "fluents", "symbolic", "stack_tolerance", "configuration_tolerance", "approach")
+TOP_KEYS = ("actions", "fluents", "symbolic", "stack_tolerance", "configuration_tolerance", "approach",
+            "grasps")
 #: every key a fluent entry may have (an entry may also be the meaning alone)
 FLUENT_KEYS = ("meaning", "args")
 ROLE_KEYS = ("robot", "to", "object", "support")
@@ -55,7 +69,7 @@ def read_refinement(path: str | Path, params: dict[str, tuple[str, ...]],
     tol = _length(doc, doc.data.get("stack_tolerance", 0.005), "stack_tolerance")
     conf_tol = number(doc, doc.data.get("configuration_tolerance", CONFIGURATION_TOLERANCE),
                       "configuration_tolerance", lo=0.0, hi=MAX_TOLERANCE, unit="rad or m", lo_open=True)
-    return Refinement(switches, decls, tol, _approach(doc), symbolic, conf_tol)
+    return Refinement(switches, decls, tol, _approach(doc), symbolic, conf_tol, _grasps(doc))
 
 
 def _symbolic(doc: YamlDoc, arity: dict[str, int], decls: dict[str, FluentDecl]) -> tuple[str, ...]:
@@ -99,6 +113,45 @@ def _approach(doc: YamlDoc) -> tuple[tuple[str, float], ...]:
         _one_of(doc, kind, GRASP_KINDS, "approach")
         out[str(kind)] = _length(doc, value, "approach", str(kind))
     return tuple(out.items())
+
+
+#: per grasp kind with a free offset: the values its range may take, and their unit
+OFFSET_LIMITS: dict[str, tuple[float, float, str]] = {
+    "side": (-1.0, 1.0, "fractions of the object's half height about its centre"),
+    "top": (0.0, MAX_TOLERANCE, "m below the object's top face"),
+}
+
+
+def _grasps(doc: YamlDoc) -> GraspRanges:
+    """`grasps: {side: {height: [lo, hi]}, top: {depth: [lo, hi]}}`: the declared ranges of the
+    grasps' free offsets, the defaults where none is given."""
+    given = doc.data.get("grasps") or {}
+    if not isinstance(given, dict):
+        raise doc.error(f"expected a mapping of grasp kind ({', '.join(GRASP_OFFSETS)}) to its range, "
+                        f"got {shown(given)}", "grasps")
+    ranges = {}
+    for kind, entry in given.items():
+        if kind in GRASP_KINDS and kind not in GRASP_OFFSETS:
+            raise doc.error(f"a {kind} grasp has no free offset to bound "
+                            f"(grasps: {', '.join(GRASP_OFFSETS)})", "grasps", str(kind))
+        _one_of(doc, kind, tuple(GRASP_OFFSETS), "grasps")
+        key = GRASP_OFFSETS[kind]
+        if not isinstance(entry, dict):
+            raise doc.error(f"expected {{{key}: [lo, hi]}}, got {shown(entry)}", "grasps", kind)
+        known_keys(doc, entry, (key,), "grasps", kind)
+        if key in entry:
+            ranges[kind] = _range(doc, entry[key], kind, "grasps", kind, key)
+    side = ranges.get("side", DEFAULT_GRASPS.side_height)
+    return GraspRanges(side_height=side, top_depth=ranges.get("top"))
+
+
+def _range(doc: YamlDoc, value: Any, kind: str, *keys: str) -> tuple[float, float]:
+    """`[lo, hi]`: two finite numbers within the kind's limits, lo ≤ hi."""
+    lo_limit, hi_limit, unit = OFFSET_LIMITS[kind]
+    lo, hi = numbers(doc, value, (2,), *keys, lo=lo_limit, hi=hi_limit, unit=unit, what="numbers [lo, hi]")
+    if lo > hi:
+        raise doc.error(f"lo {lo:g} is above hi {hi:g}: expected [lo, hi] ({unit})", *keys)
+    return lo, hi
 
 
 def _switch(doc: YamlDoc, name: str, entry: Any, params: dict[str, tuple[str, ...]]) -> SwitchDecl:

@@ -192,10 +192,19 @@ def _model_files(doc: YamlDoc, entry: dict,
 
 
 def _file(doc: YamlDoc, value: Any, what: str, *keys: str) -> str:
-    """The absolute path of a file named relative to the scene; it must exist."""
-    path = (Path(doc.path).parent / name(doc, value, f"the {what} file's path", *keys)).resolve()
+    """The absolute path of a file named relative to the scene; one not there is looked up among
+    the bundled robot descriptions by its file name (`urdf: point_xy`, or a scene copied away
+    from `../robots/point_xy/point_xy.urdf`: lgp.bundled.robot_file); it must exist."""
+    from lgp import bundled
+
+    given = name(doc, value, f"the {what} file's path", *keys)
+    path = (Path(doc.path).parent / given).resolve()
     if not path.exists():
-        raise doc.error(f"{what} {path} not found", *keys)
+        found = bundled.robot_file(Path(given).name, "." + what.lower())
+        if found is None:
+            hint = f"; bundled robots: {', '.join(bundled.robot_names())}"
+            raise doc.error(f"{what} {path} not found{hint}", *keys)
+        path = found
     try:
         regular_file(path, what)
     except InputError as e:  # a folder, a device, a fifo

@@ -39,7 +39,7 @@ def fluent_problem(world: World, refinement: Refinement, mode: Mode, poser: Pose
     if decl.meaning == "holding":
         if mode.holder(b) != robot:
             return f"{b} is not held by {robot} in this mode"
-        return grip_problem(world, poser, robot, b, frames[b], mode.grasp(b), q, tol)
+        return grip_problem(world, poser, robot, b, frames[b], mode.grasp(b), q, tol, refinement.grasps)
     if mode.is_held(b):
         return f"{b} is held"
     return rests_on(world.scene, frames | _static(world), b, role["support"], tol)

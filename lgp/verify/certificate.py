@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 from lgp.geometry.world import World
 from lgp.logic.strips import Condition, State
-from lgp.modes.declaration import Refinement
+from lgp.modes.declaration import DEFAULT_GRASPS, GraspRanges, Refinement
 from lgp.modes.modes import Switch
 from lgp.modes.tolerances import Tolerances
 from lgp.modes.trajectory import Trajectory
@@ -78,9 +78,10 @@ def keyframe_fluents(world: World, refinement: Refinement, traj: Trajectory, sta
     return Check("fluents", True, f"s_k ⊆ Φ(q_k) at all {len(states)} keyframes")
 
 
-def handover_grasps(world: World, traj: Trajectory, switches: list[Switch | None], tol: Tolerances) -> Check:
-    """At every handover keyframe the giver still grasps the object (the receiver's grasp is
-    `holding` in s_k, checked with the fluents)."""
+def handover_grasps(world: World, traj: Trajectory, switches: list[Switch | None], tol: Tolerances,
+                    grasps: GraspRanges = DEFAULT_GRASPS) -> Check:
+    """At every handover keyframe the giver still grasps the object, within the declared
+    ranges `grasps` (the receiver's grasp is `holding` in s_k, checked with the fluents)."""
     poser = Poser(world)
     handovers = [(k, sw) for k, sw in enumerate(switches, start=1)
                  if sw is not None and sw.kind == "handover"]
@@ -89,7 +90,7 @@ def handover_grasps(world: World, traj: Trajectory, switches: list[Switch | None
         poser.update(traj.q[i])
         kind = traj.modes[k - 1].grasp(sw.object)
         frame = traj.frames_at(i)[sw.object]
-        why = grip_problem(world, poser, sw.robot, sw.object, frame, kind, traj.q[i], tol)
+        why = grip_problem(world, poser, sw.robot, sw.object, frame, kind, traj.q[i], tol, grasps)
         if why is not None:
             return Check("handovers", False, f"keyframe {k}: {sw.robot} no longer grasps {sw.object}: {why}")
     return Check("handovers", True, f"both hands grasp the object at all {len(handovers)} handover keyframes")
@@ -135,7 +136,7 @@ def certify(world: World, refinement: Refinement, traj: Trajectory, states: list
     if goal is not None:
         checks.append(goal_met(world, refinement, traj, states, goal, tol))
     if any(sw is not None and sw.kind == "handover" for sw in switches):
-        checks.append(handover_grasps(world, traj, switches, tol))
+        checks.append(handover_grasps(world, traj, switches, tol, refinement.grasps))
     checks.append(Check("modes", *modes_ok(world, traj)))
     checks.append(Check("limits", *limits_ok(world, traj.q, tol.joint)))
     checks.append(collisions(world, traj, switches, tol))

@@ -7,6 +7,9 @@
   penetrates it.
 - A tool without fingers (suction): the tool frame's origin lies on the object's surface and
   its axis z_g points into the face it touches.
+- A `side` or `top` grasp, either way: the gripper frame's height above the object's centre
+  (along its z axis) lies within the declared range of the grasp kind (`GraspRanges`: a side
+  grasp's height, a top grasp's depth), within `touch`.
 """
 
 from __future__ import annotations
@@ -17,7 +20,7 @@ from lgp.geometry.distance import PairDistance
 from lgp.geometry.robot import Robot
 from lgp.geometry.scene import Body
 from lgp.geometry.world import World
-from lgp.modes.declaration import ENCLOSING_GRASPS
+from lgp.modes.declaration import DEFAULT_GRASPS, ENCLOSING_GRASPS, GraspRanges
 from lgp.modes.tolerances import Tolerances
 from lgp.verify.poser import Poser
 
@@ -47,8 +50,9 @@ def _surface_distance(body: Body, p: np.ndarray) -> float:
 
 
 def grip_problem(world: World, poser: Poser, robot: str, obj: str, frame: np.ndarray, kind: str,
-                 q: np.ndarray, tol: Tolerances) -> str | None:
-    """Why robot's gripper (posed by `poser` at q) does not hold obj at `frame` (None: it does)."""
+                 q: np.ndarray, tol: Tolerances, grasps: GraspRanges = DEFAULT_GRASPS) -> str | None:
+    """Why robot's gripper (posed by `poser` at q) does not hold obj at `frame` (None: it does)
+    with a `kind` grasp within the declared ranges `grasps`."""
     body, grip = world.scene.body(obj), poser.gripper(robot)
     local = np.linalg.inv(frame) @ grip
     r = world.robots[robot]
@@ -56,9 +60,26 @@ def grip_problem(world: World, poser: Poser, robot: str, obj: str, frame: np.nda
         if _surface_distance(body, local[:3, 3]) > tol.touch:
             return f"{robot}'s gripper point is outside {obj}"
         return None
+    off = _height_problem(r, obj, body, kind, local, grasps, tol)
+    if off is not None:
+        return off
     if not r.finger_idx:
         return _suction(robot, obj, body, local, tol)
     return _fingers(world, poser, robot, obj, frame, local, q, tol)
+
+
+def _height_problem(r: Robot, obj: str, body: Body, kind: str, local: np.ndarray, grasps: GraspRanges,
+                    tol: Tolerances) -> str | None:
+    """Why the gripper frame (`local`: its pose in the object's frame) is not at a height the
+    declared range of a `kind` grasp allows (None: it is, or the kind has no range)."""
+    span = grasps.frame_heights(kind, body.half_height(), r.spec.grasp_depth, bool(r.finger_idx))
+    if span is None:
+        return None
+    z, (lo, hi) = float(local[2, 3]), span
+    if lo - tol.touch <= z <= hi + tol.touch:
+        return None
+    return (f"{r.name}'s gripper frame is {z * 1e3:+.1f} mm above {obj}'s centre, outside the {kind} "
+            f"grasp's declared range [{lo * 1e3:+.1f}, {hi * 1e3:+.1f}] mm")
 
 
 def _suction(robot: str, obj: str, body: Body, local: np.ndarray, tol: Tolerances) -> str | None:

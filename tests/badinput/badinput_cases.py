@@ -161,7 +161,7 @@ NO_LINKS = '<?xml version="1.0"?>\n<robot name="x"></robot>\n'
 NOT_A_PROBLEM = ("not a problem: give a problem folder (with problem.pddl and scene.yaml) "
                  "or its problem .pddl file")
 ROBOT_KEYS = "model, urdf, srdf, base, start, gripper, fingers, hand, tool, grasp_depth"
-REFINEMENT_KEYS = "actions, fluents, symbolic, stack_tolerance, configuration_tolerance, approach"
+REFINEMENT_KEYS = "actions, fluents, symbolic, stack_tolerance, configuration_tolerance, approach, grasps"
 FINITE = "expected finite numbers in [-1000, 1000]"
 
 CASES: list[Case] = [
@@ -260,7 +260,8 @@ CASES: list[Case] = [
     Case("stack-tolerance-negative", "seed_lab", appended(refinement, "stack_tolerance: -0.005\n"),
          refinement, 10, "stack_tolerance: -0.005 is not a finite number in [0, 1] m"),
     Case("missing-srdf", "gantry_tight", in_scene("gantry_xz/gantry_xz.srdf", "gantry_xz/nowhere.srdf"),
-         scene, 8, "robots.g.srdf: SRDF {root}/robots/gantry_xz/nowhere.srdf not found"),
+         scene, 8, "robots.g.srdf: SRDF {root}/robots/gantry_xz/nowhere.srdf not found; bundled robots: "
+         "gantry_xz, planar2r, planar2r_free, planar2r_gripper, point_xy"),
     # --- errors that did not name the file --------------------------------------------------------
     Case("nan-pose", "seed_lab", in_scene(BOX_POSE, "pose: [0.2, .nan, 0.02]"),
          scene, 14, f"objects.box.pose: element 2 is nan; {FINITE} m"),

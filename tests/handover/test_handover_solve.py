@@ -30,7 +30,8 @@ def solved(refined):  # type: ignore[no-untyped-def]
 def _grasp_ok(problem, robot: str, kind: str, gripper: np.ndarray, frame: np.ndarray) -> bool:  # type: ignore
     r = problem.world.robots[robot]
     r_rel, p_rel = frame[:3, :3].T @ gripper[:3, :3], frame[:3, :3].T @ (gripper[:3, 3] - frame[:3, 3])
-    rows = grasp_residuals(kind, r_rel, p_rel, problem.scene.body("b1"), Hand(r.spec.grasp_depth, r.max_open))
+    hand = Hand(r.spec.grasp_depth, r.max_open, problem.refinement.grasps, bool(r.finger_idx))  # as declared
+    rows = grasp_residuals(kind, r_rel, p_rel, problem.scene.body("b1"), hand)
     return all(((np.ravel(v) >= np.asarray(lo) - 1e-4) & (np.ravel(v) <= np.asarray(hi) + 1e-4)).all()
                for _, v, lo, hi in rows)
 

@@ -72,7 +72,9 @@ def test_held_from_grasp_to_release_and_rests_around(results, name: str) -> None
     last = len(data["trajectory"]["t"]) - 1
     assert kf == list(result.best.trajectory.keyframes) and len(kf) == 3
     b1 = data["objects"]["b1"]
-    assert b1["held"] == [{"robot": robot, "from": kf[1], "to": kf[2], "grasp": "top"}]
+    top = {"panda_pick_place": 0.0, "ur5_pick_place": 0.025}[name]  # frame at the centre; on the top face
+    assert b1["held"] == [{"robot": robot, "from": kf[1], "to": kf[2], "grasp": "top",
+                           "frame_height": [top, top]}]
     assert b1["rests"] == [{"support": "table", "from": 0, "to": kf[1]},
                            {"support": "goal", "from": kf[2], "to": last}]
     assert "held" not in data["objects"]["table"] and not data["objects"]["table"]["movable"]

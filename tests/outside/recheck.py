@@ -12,7 +12,9 @@ swept densely and every claim of the result is checked against plain geometry:
    stays where it is;
 3. grip: fingers closed on a held box are exactly as far apart as the box is wide across
    them; a suction tool touches the box surface; a `point` grasp's gripper frame origin lies
-   inside the box (within `POSE_TOL` of it);
+   inside the box (within `POSE_TOL` of it); a hold that declares `frame_height` [lo, hi] (a
+   side or top grasp: where the gripper frame's origin may lie above the object's centre along
+   the object's z axis, from the grasp ranges of the domain) has it there (within `POSE_TOL`);
 4. configurations: at every keyframe, each robot the result says is at a named configuration
    (`trajectory.at`) has its joints there within `tolerances.configuration` of it (max-norm).
 
@@ -498,9 +500,25 @@ def check_point(world: World, obj: str, hold: dict[str, Any]) -> list[str]:
             f"{out[lo] / MM:.1f} mm outside it" + span(lo, hi) for lo, hi in runs(sorted(out))]
 
 
+def check_height(world: World, obj: str, hold: dict[str, Any]) -> list[str]:
+    """At the first point of the hold the gripper frame's origin lies at a height above the
+    object's centre (object z) within the hold's `frame_height` (none given: nothing to check;
+    the grasp is rigid, so the first point stands for all)."""
+    if hold.get("frame_height") is None:
+        return []
+    lo, hi = hold["frame_height"]
+    robot, p = world.robots[hold["robot"]], hold["from"]
+    z = float((world.frames[obj][p].inverse() * gripper_pose(world, robot, world.q[p])).translation[2])
+    if lo - POSE_TOL <= z <= hi + POSE_TOL:
+        return []
+    why = (f"{obj} gripped by {robot.name} at point {p} with its gripper frame {z / MM:+.1f} mm above its "
+           f"centre, outside the declared [{lo / MM:+.1f}, {hi / MM:+.1f}] mm")
+    return [why]
+
+
 def check_grips(world: World) -> list[str]:
     """Fingers closed on the width of what they hold; suction tools on the surface; a `point`
-    grasp's gripper point inside the object."""
+    grasp's gripper point inside the object; side and top grasps at a declared height."""
     out = []
     for obj in world.movable():
         for h in holds(world, obj):
@@ -508,7 +526,7 @@ def check_grips(world: World) -> list[str]:
                 check = check_point
             else:
                 check = check_fingers if world.robots[h["robot"]].fingers else check_suction
-            out += check(world, obj, h)
+            out += check(world, obj, h) + check_height(world, obj, h)
     return out
 
 

@@ -43,7 +43,8 @@ def solved_json(loaded, solved, folder: Path) -> dict[str, Any]:  # type: ignore
 def pick_place_result(loaded, solved) -> dict[str, Any]:  # type: ignore[no-untyped-def]
     data = solved_json(loaded, solved, PICK_PLACE)
     assert data["trajectory"]["keyframes"] == [0, 10, 20], data["trajectory"]["keyframes"]
-    assert data["objects"]["b1"]["held"] == [{"robot": "panda", "from": 10, "to": 20, "grasp": "top"}]
+    assert data["objects"]["b1"]["held"] == [{"robot": "panda", "from": 10, "to": 20, "grasp": "top",
+                                              "frame_height": [0.0, 0.0]}]  # the frame at the centre
     return data
 
 

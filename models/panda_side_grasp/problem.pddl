@@ -1,0 +1,5 @@
+(define (problem panda-side-grasp)
+  (:domain blocks_side)
+  (:objects panda - robot b1 - movable table goal - surface)
+  (:init (handempty panda) (on b1 table) (clear b1))
+  (:goal (on b1 goal)))

@@ -1,0 +1,5 @@
+(define (problem panda-cylinder-side)
+  (:domain blocks_side)
+  (:objects panda - robot c1 - movable table goal - surface)
+  (:init (handempty panda) (on c1 table) (clear c1))
+  (:goal (on c1 goal)))

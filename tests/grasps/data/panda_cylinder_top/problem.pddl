@@ -1,0 +1,5 @@
+(define (problem panda-cylinder-top)
+  (:domain blocks_top)
+  (:objects panda - robot c1 - movable table goal - surface)
+  (:init (handempty panda) (on c1 table) (clear c1))
+  (:goal (on c1 goal)))
