@@ -23,11 +23,6 @@ from lgp.modes.modes import Mode
 
 Rows = list[tuple[str, Any, np.ndarray, np.ndarray]]
 
-#: how far [direction cosine, ~0.006°] a top grasp's z_g may lean off the object's −z: an arm whose
-#: base axis is micro-radians off vertical (SO-100/101: rounded URDF values) has no pose that points
-#: exactly down; the certificate allows a 1° tilt
-DOWN_SLACK = 1e-4
-
 
 @dataclass(frozen=True)
 class Surface:
@@ -97,8 +92,7 @@ def grasp_residuals(kind: str, r_rel: Any, p_rel: Any, obj: Body, hand: Hand) ->
         fingers = _fit_rows(cat, r_rel[0, 1], sx, sy, hand.max_open) if _round(obj) else \
             _finger_rows(cat, r_rel[0, 1], r_rel[1, 1], sx, sy, hand.max_open)  # a round body: any angle
         down = cat(r_rel[0, 2], r_rel[1, 2], r_rel[2, 2])
-        return [("grasp_down", down, np.array([-DOWN_SLACK, -DOWN_SLACK, -np.inf]),
-                 np.array([DOWN_SLACK, DOWN_SLACK, -0.5])),
+        return [("grasp_down", down, np.array([0, 0, -np.inf]), np.array([0, 0, -0.5])),
                 ("grasp_at", p_rel, at_lo, at_hi)] + fingers
     a0, a1 = r_rel[0, 2], r_rel[1, 2]  # approach direction z_g in the object frame
     half = a0 * a0 * sx / 2 + a1 * a1 * sy / 2

@@ -50,6 +50,11 @@ LAYOUTS: dict[str, Layout] = {
                                             "arm_left_6_joint": 1.3879, "arm_left_7_joint": 0.4223}),
 }
 
+_TILTED = ("5 DoF whose pan axis is {tilt} rad off vertical (URDF rpy {rpy}): no configuration "
+           "points the tool exactly down, and the top grasp's rows grasp_down are equalities "
+           "(violated by ~5e-6; IPOPT: Infeasible_Problem_Detected); with them within 1e-4 both SO "
+           "arms solve in < 2 s")
+
 
 @dataclass(frozen=True)
 class Failure:
@@ -69,8 +74,9 @@ EXPECTED_FAILURES: dict[str, Failure] = {
                       "3 continuous joints, each a (cos θ, sin θ) pair: the path program lets them leave "
                       "the unit circle (and OMPL does not plan them), so the certificate refuses the "
                       "trajectory: b1's frame is no rotation"),
-}  # so100, so101 solve since grasp_down allows lgp.refinement.keyframes.DOWN_SLACK (their base axes
-#   are micro-radians off vertical)
+    "so100": Failure("grasp_down", _TILTED.format(tilt="6.3e-6", rpy="1.57079"), strict=False),
+    "so101": Failure("grasp_down", _TILTED.format(tilt="2.7e-6", rpy="3.14159, 1.5708"), strict=False),
+}
 
 
 def test_every_known_arm_has_a_scene():
