@@ -159,8 +159,8 @@ class _Exploration:
         while len(self.edges) < len(self.states):
             i = len(self.edges)
             if i % CHECK_EVERY == 0 and self.limits is not None and (kind := self.limits.hit()):
-                self.stop = kind
-                return self._scan_goals()
+                self.stop = kind  # out of time or memory: no further work (the answer is that limit)
+                return
             self.edges.append(self._expand(i))
             if self.stop == "states":
                 return self._scan_goals()

@@ -239,7 +239,8 @@ def keyframe_bound(problem: Problem, skeleton: Skeleton, options: RefineOptions,
     prog, res = best
     frames = decode(prog, res.x, modes).frames if res.success else {}
     bound = KeyframeBound(skeleton, res, prog.q_of(res.x), 0.0, named=named, frames=frames)
-    if not res.success and len(skeleton):
+    stopped_by_limit = res.status in OUT_OF_TIME + (MEMORY_CAP,)  # then nothing is to blame
+    if not res.success and len(skeleton) and not stopped_by_limit:
         bound.blame = int(np.argmax(action_violations(prog, res.x)))
         bound.context = collision_context(prog, res.x)
     bound.time_s = time.perf_counter() - t0

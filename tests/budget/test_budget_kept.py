@@ -23,7 +23,9 @@ def _kept(problem, budget: float) -> None:  # type: ignore[no-untyped-def]
     result = lgp.solve(problem, lgp.SolveOptions(budget_s=budget))
     took = time.perf_counter() - t0
     assert took <= 1.1 * budget + 0.05, f"{problem.name} at --budget {budget}: {took:.3f} s ({result.status})"
-    if result.status != "solved":
+    if result.status == "capped":  # the state cap reached within the budget (towers of 7, 8 in 5 s)
+        assert "capped at 200000 states (max_states)" in result.reason, result.reason
+    elif result.status != "solved":
         assert result.status == "budget", result.reason
         assert result.reason.startswith(f"budget of {budget:g} s spent"), result.reason
 
