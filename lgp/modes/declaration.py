@@ -110,6 +110,12 @@ DEFAULT_GRASPS = GraspRanges()
 FIXED_GRASPS = GraspRanges(side_height=(0.0, 0.0))
 
 
+#: directions a gripper may come in along before a grasp and leave along after a release:
+#: `gripper` = its own axis z_g (the default), `vertical` = the world's z (down onto the object,
+#: up away from it), per grasp kind (`approach_axis` in refinement.yaml)
+APPROACH_AXES = ("gripper", "vertical")
+
+
 @dataclass(frozen=True)
 class Refinement:
     """The whole declaration: switches by schema name, fluent meanings by predicate, the
@@ -123,6 +129,11 @@ class Refinement:
     symbolic: tuple[str, ...] = ()
     configuration_tolerance: float = CONFIGURATION_TOLERANCE
     grasps: GraspRanges = DEFAULT_GRASPS
+    approach_axis: tuple[tuple[str, str], ...] = ()  # grasp kind -> APPROACH_AXES (default gripper)
+
+    def axis_of(self, grasp: str) -> str:
+        """The approach direction of a grasp kind: `gripper` (z_g) or `vertical` (world z)."""
+        return dict(self.approach_axis).get(grasp, "gripper")
 
     def approach_of(self, grasp: str) -> float:
         """Pre-grasp / post-release distance [m] of a grasp kind."""

@@ -18,6 +18,7 @@ from typing import Any
 from lgp.input_files import MAX_TOLERANCE
 from lgp.modes.declaration import (
     APPROACH,
+    APPROACH_AXES,
     CONFIGURATION_TOLERANCE,
     DEFAULT_GRASPS,
     FREE_MOTIONS,
@@ -36,6 +37,7 @@ from lgp.problem.yaml_file import YamlDoc, shown
 
 #: every key of the file
 TOP_KEYS = ("actions", "fluents", "symbolic", "stack_tolerance", "configuration_tolerance", "approach",
+            "approach_axis",
             "grasps")
 #: every key a fluent entry may have (an entry may also be the meaning alone)
 FLUENT_KEYS = ("meaning", "args")
@@ -69,7 +71,7 @@ def read_refinement(path: str | Path, params: dict[str, tuple[str, ...]],
     tol = _length(doc, doc.data.get("stack_tolerance", 0.005), "stack_tolerance")
     conf_tol = number(doc, doc.data.get("configuration_tolerance", CONFIGURATION_TOLERANCE),
                       "configuration_tolerance", lo=0.0, hi=MAX_TOLERANCE, unit="rad or m", lo_open=True)
-    return Refinement(switches, decls, tol, _approach(doc), symbolic, conf_tol, _grasps(doc))
+    return Refinement(switches, decls, tol, _approach(doc), symbolic, conf_tol, _grasps(doc), _axes(doc))
 
 
 def _symbolic(doc: YamlDoc, arity: dict[str, int], decls: dict[str, FluentDecl]) -> tuple[str, ...]:
@@ -113,6 +115,20 @@ def _approach(doc: YamlDoc) -> tuple[tuple[str, float], ...]:
         _one_of(doc, kind, GRASP_KINDS, "approach")
         out[str(kind)] = _length(doc, value, "approach", str(kind))
     return tuple(out.items())
+
+
+def _axes(doc: YamlDoc) -> tuple[tuple[str, str], ...]:
+    """The approach direction per grasp kind (`approach_axis: {side: vertical}`; default gripper)."""
+    given = doc.data.get("approach_axis") or {}
+    if not isinstance(given, dict):
+        raise doc.error(f"expected a mapping of grasp kind to one of {', '.join(APPROACH_AXES)}",
+                        "approach_axis")
+    out = []
+    for kind, value in given.items():
+        _one_of(doc, kind, tuple(k for k in GRASP_KINDS if k != "point"), "approach_axis")
+        _one_of(doc, value, APPROACH_AXES, "approach_axis", str(kind))
+        out.append((str(kind), str(value)))
+    return tuple(out)
 
 
 #: per grasp kind with a free offset: the values its range may take, and their unit

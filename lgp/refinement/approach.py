@@ -60,9 +60,11 @@ class Approach:
 
 
 def approaches(layout: Layout, modes: list[Mode], switches: list[Switch | None],
-               distance: dict[str, float]) -> list[Approach]:
+               distance: dict[str, float], axis: dict[str, str] | None = None) -> list[Approach]:
     """Pre-grasp points of every taker and post-release points of every leaver of a skeleton;
-    `distance[grasp kind]` [m]."""
+    `distance[grasp kind]` [m], `axis[grasp kind]` "gripper" (along z_g, the default) or
+    "vertical" (along the world's z)."""
+    axis = axis or {}
     if layout.steps < MIN_STEPS:
         return []
     out = []
@@ -72,7 +74,8 @@ def approaches(layout: Layout, modes: list[Mode], switches: list[Switch | None],
         key = layout.keyframe(k)
         d_in = distance.get(sw.grasp, 0.0)
         if sw.taker is not None and d_in > 0:
-            out.append(Approach(f"k{k}.{sw.action}.pre_grasp", sw.taker, key - 1, key, d_in))
+            out.append(Approach(f"k{k}.{sw.action}.pre_grasp", sw.taker, key - 1, key, d_in,
+                                up=axis.get(sw.grasp) == "vertical"))
             if sw.kind == "handover":
                 out.append(Approach(f"k{k}.{sw.action}.giver_still", sw.robot, key - 1, key, None))
         d_out = distance.get(modes[k - 1].grasp(sw.object), 0.0)
@@ -80,7 +83,8 @@ def approaches(layout: Layout, modes: list[Mode], switches: list[Switch | None],
             if sw.kind == "release":  # set it straight down onto its support
                 out.append(Approach(f"k{k}.{sw.action}.set_down", sw.leaver, key - 1, key, d_out, up=True))
             if key + 1 < layout.points:
-                out.append(Approach(f"k{k}.{sw.action}.post_release", sw.leaver, key + 1, key, d_out))
+                out.append(Approach(f"k{k}.{sw.action}.post_release", sw.leaver, key + 1, key, d_out,
+                                    up=axis.get(modes[k - 1].grasp(sw.object)) == "vertical"))
             if sw.kind == "handover" and sw.to is not None and key + 1 < layout.points:
                 out.append(Approach(f"k{k}.{sw.action}.receiver_still", sw.to, key + 1, key, None))
     return out

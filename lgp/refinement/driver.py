@@ -301,7 +301,8 @@ def _path_solution(problem: Problem, bound: KeyframeBound, options: RefineOption
     x0 = _perturbed(world, start, skeleton_rng(skeleton, options.seed + 1))
     # the approach rows take path points only: the same for every densified layout, built once
     checkpoint("the approach rows")
-    approach = path_rows(world, layout, modes, switches, dict(problem.refinement.approach))
+    approach = path_rows(world, layout, modes, switches, dict(problem.refinement.approach),
+                         dict(problem.refinement.approach_axis))
     sol = _path(problem, sol, layout, x0, options, deadline, t1, named=bound.named, approach=approach)
     stage = "path"
     before: tuple[float, tuple[float, ...]] = (np.inf, ())

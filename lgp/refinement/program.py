@@ -240,12 +240,13 @@ def skeleton_rows(world: World, modes: list[Mode], switches: list[Switch | None]
 
 
 def path_rows(world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None],
-              distance: dict[str, float] | None = None) -> NamedRows | None:
+              distance: dict[str, float] | None = None,
+              axis: dict[str, str] | None = None) -> NamedRows | None:
     """The approach rows of a path program (lgp.refinement.approach) on x itself (None: none);
     `distance[grasp kind]` [m], the declaration's defaults if not given. They shape the path,
     they are not part of R(s): rows no joint can change are dropped, and those that then fail
     (a planar arm cannot set an object down vertically) are left out rather than refuting."""
-    specs = approaches(layout, modes, switches, dict(APPROACH) if distance is None else distance)
+    specs = approaches(layout, modes, switches, dict(APPROACH) if distance is None else distance, axis)
     if not specs:
         return None
     b = _Builder(world, layout, modes, switches)

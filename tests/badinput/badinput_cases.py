@@ -161,7 +161,8 @@ NO_LINKS = '<?xml version="1.0"?>\n<robot name="x"></robot>\n'
 NOT_A_PROBLEM = ("not a problem: give a problem folder (with problem.pddl and scene.yaml) "
                  "or its problem .pddl file")
 ROBOT_KEYS = "model, urdf, srdf, base, start, gripper, fingers, hand, tool, grasp_depth"
-REFINEMENT_KEYS = "actions, fluents, symbolic, stack_tolerance, configuration_tolerance, approach, grasps"
+REFINEMENT_KEYS = ("actions, fluents, symbolic, stack_tolerance, configuration_tolerance, approach, "
+                   "approach_axis, grasps")
 FINITE = "expected finite numbers in [-1000, 1000]"
 
 CASES: list[Case] = [
