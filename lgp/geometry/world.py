@@ -38,6 +38,17 @@ class World:
         hi = np.concatenate([r.upper for r in self.robots.values()])
         return lo, hi
 
+    def circle_pairs(self) -> list[tuple[int, int]]:
+        """Indices in q of the (cos θ, sin θ) pair of every continuous joint (nq 2, nv 1), which
+        must stay on the unit circle."""
+        out = []
+        for r in self.robots.values():
+            m, start = r.model, self.q_slices[r.name].start
+            for j in range(1, m.njoints):
+                if m.nqs[j] == 2 and m.nvs[j] == 1:
+                    out.append((start + m.idx_qs[j], start + m.idx_qs[j] + 1))
+        return out
+
     def joint_names(self) -> list[str]:
         if len(self.robots) == 1:
             return next(iter(self.robots.values())).joint_names()

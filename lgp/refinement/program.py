@@ -236,7 +236,18 @@ def skeleton_rows(world: World, modes: list[Mode], switches: list[Switch | None]
     """The named rows of a skeleton on its keyframe values (any layout's programs share them)."""
     b = _Builder(world, Layout(len(switches), 1, 0), modes, switches)
     b.rows += b.tracks.keyframe_rows()
+    b.rows += _circle_rows(b, range(1, b.layout.points))
     return named_rows(b.x, *_stack_rows(b))
+
+
+def _circle_rows(b: _Builder, points: range | list[int]) -> list[tuple[str, Any, np.ndarray, np.ndarray]]:
+    """cos² + sin² = 1 for every continuous joint's pair of q at `points`: the optimiser would
+    let a pair leave the unit circle (and the certificate refuse the frames it gives)."""
+    rows = []
+    for i in points:
+        for c, s in b.world.circle_pairs():
+            rows.append((f"p{i}.unit_circle", b.q[c, i] ** 2 + b.q[s, i] ** 2 - 1, np.zeros(1), np.zeros(1)))
+    return rows
 
 
 def path_rows(world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None],
@@ -247,12 +258,14 @@ def path_rows(world: World, layout: Layout, modes: list[Mode], switches: list[Sw
     they are not part of R(s): rows no joint can change are dropped, and those that then fail
     (a planar arm cannot set an object down vertically) are left out rather than refuting."""
     specs = approaches(layout, modes, switches, dict(APPROACH) if distance is None else distance, axis)
-    if not specs:
+    if not specs and not world.circle_pairs():
         return None
     b = _Builder(world, layout, modes, switches)
     for a in specs:
         checkpoint("the approach rows")
         b.rows += approach_rows(a, b.gripper_column, lambda r, i: b.q[world.q_slices[r], i])
+    keys = set(layout.keyframes())  # (the skeleton's rows hold there)
+    b.rows += _circle_rows(b, [i for i in range(1, layout.points) if i not in keys])
     return named_rows(b.x, *_stack_rows(b), direct=True)
 
 

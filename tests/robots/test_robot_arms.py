@@ -70,13 +70,9 @@ class Failure:
 
 #: arms that cannot pick and place today, for causes outside their description in lgp
 EXPECTED_FAILURES: dict[str, Failure] = {
-    "kinova": Failure("no rotation",
-                      "3 continuous joints, each a (cos θ, sin θ) pair: the path program lets them leave "
-                      "the unit circle (and OMPL does not plan them), so the certificate refuses the "
-                      "trajectory: b1's frame is no rotation"),
     "so100": Failure("grasp_down", _TILTED.format(tilt="6.3e-6", rpy="1.57079"), strict=False),
     "so101": Failure("grasp_down", _TILTED.format(tilt="2.7e-6", rpy="3.14159, 1.5708"), strict=False),
-}
+}  # kinova solves since continuous joints keep cos² + sin² = 1 (lgp.refinement.program._circle_rows)
 
 
 def test_every_known_arm_has_a_scene():
