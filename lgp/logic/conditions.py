@@ -136,24 +136,25 @@ class _Grounding:
 
 def _all(parts: Iterator[Ground]) -> Ground:
     """⋀ with constants folded (stops at the first False)."""
-    kept: list[Formula] = []
-    for p in parts:
-        if p is False:
-            return False
-        if p is not True:
-            kept.append(p)
-    return True if not kept else kept[0] if len(kept) == 1 else AllOf(tuple(kept))
+    return _folded(parts, False, AllOf)
 
 
 def _any(parts: Iterator[Ground]) -> Ground:
     """⋁ with constants folded (stops at the first True)."""
+    return _folded(parts, True, AnyOf)
+
+
+def _folded(parts: Iterator[Ground], absorbing: bool,
+            join: Callable[[tuple[Formula, ...]], Formula]) -> Ground:
+    """The parts joined by `join` (AllOf, AnyOf), `absorbing` as soon as one part is it (False
+    for ⋀, True for ⋁), the neutral constant dropped (the other one)."""
     kept: list[Formula] = []
     for p in parts:
-        if p is True:
-            return True
-        if p is not False:
+        if p is absorbing:
+            return absorbing
+        if not isinstance(p, bool):  # the neutral constant is dropped
             kept.append(p)
-    return False if not kept else kept[0] if len(kept) == 1 else AnyOf(tuple(kept))
+    return (not absorbing) if not kept else kept[0] if len(kept) == 1 else join(tuple(kept))
 
 
 Term = frozenset[tuple[Atom, bool]]
