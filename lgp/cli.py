@@ -1,5 +1,6 @@
-"""`lgp solve`, `lgp verify`, `lgp show`, `lgp batch`, `lgp bench`. Exit codes: 0 solved (verify:
-certified), 1 no solution (verify: not certified), 2 bad input."""
+"""`lgp solve`, `lgp verify`, `lgp show`, `lgp check`, `lgp new`, `lgp batch`, `lgp report`,
+`lgp bench`. Exit codes: 0 solved (verify: certified), 1 no solution within the limits (verify:
+not certified), 2 bad input."""
 
 from __future__ import annotations
 
