@@ -27,7 +27,7 @@ from lgp.refinement.driver import (
     refine_within,
 )
 from lgp.resources import active
-from lgp.search.anytime import SearchOutcome, tree_search
+from lgp.search.anytime import SearchOutcome, stage_limit, tree_search
 from lgp.search.events import Event, Progress, quiet
 from lgp.search.options import SolveOptions
 
@@ -103,7 +103,7 @@ def _solve(problem: Problem, options: SolveOptions, skeleton: Skeleton | None, t
     if skeleton is not None:
         sol = refine_within(problem, skeleton, options, t0 + options.budget_s)
         out = SearchOutcome([sol] if sol.status == "solved" else [], [] if sol.status == "solved" else [sol])
-        out.limit = {"budget": "budget", "capped": "memory"}.get(sol.status)
+        out.limit = stage_limit(sol.status)
     else:
         out = tree_search(problem, options, t0, progress)
     return _result(problem, out, time.perf_counter() - t0, options, searched=skeleton is None)

@@ -38,6 +38,8 @@ from lgp.verify.certificate import Certificate, certify
 
 #: IPOPT statuses that mean the time ran out, not that the program is infeasible
 OUT_OF_TIME = ("Maximum_WallTime_Exceeded", "Maximum_CpuTime_Exceeded")
+#: statuses of a run a limit stopped (time or memory): its infeasibility says nothing
+STOPPED = OUT_OF_TIME + (MEMORY_CAP,)
 #: check points per step of the repair solve, relative to the scene's
 REPAIR_SUBSTEPS = 3
 #: densifications of a path that fails only between its check points (lgp.refinement.layout)
@@ -178,7 +180,7 @@ class KeyframeBound:
     @property
     def stopped(self) -> bool:
         """A limit stopped it (time or memory): its infeasibility says nothing."""
-        return self.out_of_time or self.result.status == MEMORY_CAP
+        return self.result.status in STOPPED
 
     def reason(self) -> str:
         r = self.result
@@ -228,10 +230,10 @@ def keyframe_bound(problem: Problem, skeleton: Skeleton, options: RefineOptions,
                 return KeyframeBound(skeleton, stopped(hit, x0), q0, time.perf_counter() - t0, named=named)
             best = (best[0], stopped(hit, best[1].x))
             break
-        if best is None or res.success or res.status in OUT_OF_TIME + (MEMORY_CAP,) or \
+        if best is None or res.success or res.status in STOPPED or \
                 res.violation < best[1].violation:
             best = (prog, res)  # of infeasible attempts, the nearest to feasible tells what to blame
-        settled = res.success or res.status in OUT_OF_TIME + (MEMORY_CAP,) or \
+        settled = res.success or res.status in STOPPED or \
             res.status.startswith("structurally")
         if settled or (deadline is not None and time.perf_counter() >= deadline):
             break
@@ -239,8 +241,7 @@ def keyframe_bound(problem: Problem, skeleton: Skeleton, options: RefineOptions,
     prog, res = best
     frames = decode(prog, res.x, modes).frames if res.success else {}
     bound = KeyframeBound(skeleton, res, prog.q_of(res.x), 0.0, named=named, frames=frames)
-    stopped_by_limit = res.status in OUT_OF_TIME + (MEMORY_CAP,)  # then nothing is to blame
-    if not res.success and len(skeleton) and not stopped_by_limit:
+    if not res.success and len(skeleton) and res.status not in STOPPED:  # a limit blames nothing
         bound.blame = int(np.argmax(action_violations(prog, res.x)))
         bound.context = collision_context(prog, res.x)
     bound.time_s = time.perf_counter() - t0

@@ -116,13 +116,10 @@ def identities(
         return np.ones(c.shape[0], dtype=bool), []
     fn = ca.Function("rows_and_jacobian", [z], [c, ca.jacobian(c, z)])
     rng = np.random.default_rng(0)
-    flat = np.ones(c.shape[0], dtype=bool)
-    values = []
-    for _ in range(IDENTITY_SAMPLES):
-        v, j = fn(rng.uniform(-2.0, 2.0, z.shape[0]))
-        flat &= np.abs(np.array(ca.DM(j))).max(axis=1, initial=0.0) < 1e-10
-        values.append(np.array(v).ravel())
-    value = values[0]
+    samples = [fn(rng.uniform(-2.0, 2.0, z.shape[0])) for _ in range(IDENTITY_SAMPLES)]
+    flat = np.logical_and.reduce([np.abs(np.array(ca.DM(j))).max(axis=1, initial=0.0) < 1e-10
+                                  for _, j in samples])
+    value = np.array(samples[0][0]).ravel()  # a constant row's value: any sample's
     lost = [(int(i), f"row is {value[i]:.4g} at every configuration, must be in [{lbg[i]:.4g}, {ubg[i]:.4g}]")
             for i in np.flatnonzero(flat & ((value < lbg - 1e-6) | (value > ubg + 1e-6)))]
     return ~flat, lost

@@ -243,9 +243,9 @@ def skeleton_rows(world: World, modes: list[Mode], switches: list[Switch | None]
 def _circle_rows(b: _Builder, points: range | list[int]) -> list[tuple[str, Any, np.ndarray, np.ndarray]]:
     """cos² + sin² = 1 for every continuous joint's pair of q at `points`: the optimiser would
     let a pair leave the unit circle (and the certificate refuse the frames it gives)."""
-    rows = []
+    rows, pairs = [], b.world.circle_pairs()
     for i in points:
-        for c, s in b.world.circle_pairs():
+        for c, s in pairs:
             rows.append((f"p{i}.unit_circle", b.q[c, i] ** 2 + b.q[s, i] ** 2 - 1, np.zeros(1), np.zeros(1)))
     return rows
 

@@ -51,17 +51,13 @@ class SearchStats:
         return dict(self.__dict__)
 
 
-#: what can end a search before top_k skeletons are certified (SearchOutcome.limit):
-#: "budget" (the deadline), "memory" (the memory cap), "states" (the symbolic state cap),
-#: "open" (the open-list cap dropped nodes), "length" (skeletons longer than the length limit
-#: may exist), "unreachable" (no goal state is reachable at all), None (every skeleton there
-#: is was tried)
-LIMITS = ("budget", "memory", "states", "open", "length", "unreachable")
-
-
 @dataclass
 class SearchOutcome:
-    """Solved skeletons ranked by cost, the failed ones in the order tried, and why it stopped."""
+    """Solved skeletons ranked by cost, the failed ones in the order tried, and why it stopped:
+    `limit` is what ended the search before top_k skeletons were certified: "budget" (the
+    deadline), "memory" (the memory cap), "states" (the symbolic state cap), "open" (the
+    open-list cap dropped nodes), "length" (skeletons longer than the length limit may exist),
+    "unreachable" (no goal state is reachable at all), None (every skeleton there is was tried)."""
 
     solved: list[Solution] = field(default_factory=list)
     failed: list[Solution] = field(default_factory=list)
@@ -69,10 +65,6 @@ class SearchOutcome:
     limit: str | None = None
     where: str = ""  # the phase a limit was hit in: "symbolic" or "" (the tree)
     trace: list = field(default_factory=list)  # keyframe programs solved, in order: (prefix, feasible)
-
-    @property
-    def out_of_time(self) -> bool:
-        return self.limit == "budget"
 
 
 def tree_search(
@@ -138,9 +130,7 @@ def _symbolic(
         return out, None
     stats.max_length = options.max_length if options.max_length is not None else \
         graph.goal_depth + options.extra_length
-    if graph.truncated:
-        out.where = f"symbolic:{graph.stop}"  # the tree runs on states generated on the fly
-    return out, space_of(problem.task, graph)
+    return out, space_of(problem.task, graph)  # past a cap, on states generated on the fly
 
 
 #: a symbolic search that reached no goal state, by why its exploration stopped
@@ -155,7 +145,8 @@ def _beyond(space: SearchSpace, longest: int, options: SolveOptions) -> str | No
     return None if space.longest + 2 * options.round_trips <= longest else "length"
 
 
-def _stage_limit(status: str) -> str | None:
+def stage_limit(status: str) -> str | None:
+    """The SearchOutcome.limit a failed Solution's status means (None: none)."""
     return {"budget": "budget", "capped": "memory"}.get(status)
 
 
@@ -200,7 +191,7 @@ def _record(out: SearchOutcome, sol: Solution, t0: float, action_cost_weight: fl
     now = time.perf_counter() - t0
     if sol.status != "solved":
         out.failed.append(sol)
-        out.limit = out.limit or _stage_limit(sol.status)
+        out.limit = out.limit or stage_limit(sol.status)
         return
     out.stats.first_s = now if out.stats.first_s is None else out.stats.first_s
     def rank(s: Solution) -> float:
