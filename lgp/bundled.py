@@ -9,6 +9,7 @@ anywhere keeps working.
 
 from __future__ import annotations
 
+import glob
 from importlib import resources
 from pathlib import Path
 
@@ -77,7 +78,7 @@ def robot_file(name: str, suffix: str) -> Path | None:
     if not is_name(name):
         return None
     stem = name.removesuffix(suffix)
-    found = sorted((models_dir() / "robots").glob(f"*/{stem}{suffix}"))
+    found = sorted((models_dir() / "robots").glob(f"*/{glob.escape(stem)}{suffix}"))  # a name, no pattern
     return found[0] if found else None
 
 

@@ -41,8 +41,7 @@ class KnownRobot(NamedTuple):
     the URDF has none that fits; `fingers` the finger joints (none: a suction tool); `pose` the
     SRDF reference configuration that starts it, `start` joint values over it (rad or m);
     `grasp_depth` the gripper frame below the grasped face [m] (None: at the object's centre);
-    `grasp` how it grasps, for the README. (A tuple: lgp.problem.scene_file reads the gripper
-    as item 2.)"""
+    `grasp` how it grasps, for the README."""
 
     urdf: str
     srdf: str | None

@@ -219,7 +219,7 @@ def _gripper_frame(model: pin.Model, spec: RobotSpec) -> int:
 def _finger_names(spec: RobotSpec) -> tuple[str, ...]:
     if spec.fingers or spec.urdf:
         return spec.fingers
-    return KNOWN_ROBOTS[spec.model][3]
+    return KNOWN_ROBOTS[spec.model].fingers
 
 
 def _joint_q_index(model: pin.Model, joint: str, spec: RobotSpec) -> int:

@@ -7,6 +7,7 @@ from collections.abc import Iterable
 from lgp.geometry.scene import Scene
 from lgp.logic.strips import Atom, Task
 from lgp.modes.declaration import Refinement
+from lgp.modes.modes import fluent_roles
 from lgp.problem.values import listing
 from lgp.problem.yaml_file import YamlDoc
 
@@ -60,10 +61,9 @@ def check_configurations(task: Task, scene: Scene, refinement: Refinement, doc: 
         return
     default = scene.robots[0].name
     for atom in sorted(set(_mentioned(task))):
-        decl = refinement.fluents.get(atom.predicate)
-        if decl is None or decl.meaning != "at":
+        role = fluent_roles(refinement, atom)
+        if role.get("meaning") != "at":
             continue
-        role = dict(zip(decl.roles, atom.args))
         robot, conf = role.get("robot", default), role["configuration"]
         known = scene.configurations.get(robot, {})
         if conf not in known:

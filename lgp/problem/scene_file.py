@@ -59,15 +59,6 @@ def read_scene(path: str | Path) -> tuple[Scene, YamlDoc]:
     return Scene(doc.path, robots, obstacles, objects, supports, _options(doc), configurations), doc
 
 
-def domain_folder(doc: YamlDoc) -> Path:
-    """The folder of the domain (domain.pddl, refinement.yaml): the `domain` key, relative to the scene."""
-    value = doc.data.get("domain", ".")
-    folder = Path(doc.path).parent / name(doc, value, "the domain's folder", "domain")
-    if not folder.is_dir():
-        raise doc.error(f"domain folder {folder} not found", "domain")
-    return folder
-
-
 def _section(doc: YamlDoc, key: str, required: bool = False) -> dict[str, Any]:
     value = doc.data.get(key)
     if value is None:
@@ -157,7 +148,7 @@ def _robot(doc: YamlDoc, robot_name: str, entry: dict) -> RobotSpec:
     keys = ("robots", robot_name)
     known_keys(doc, entry, ROBOT_KEYS, *keys)
     model, urdf, srdf = _model_files(doc, entry, keys)
-    default_gripper = KNOWN_ROBOTS[model][2] if model else None
+    default_gripper = KNOWN_ROBOTS[model].gripper if model else None
     gripper = entry.get("gripper", default_gripper)
     if gripper is None:
         raise doc.error("missing 'gripper' (the frame that grasps)", *keys)

@@ -27,3 +27,15 @@ def test_a_bundled_robot_by_bare_name(tmp_path: Path) -> None:
     scene = lab / "scene.yaml"
     scene.write_text(scene.read_text().replace("urdf: ../robots/point_xy/point_xy.urdf", "urdf: point_xy"))
     assert lgp.load(lab).scene.robots[0].urdf.endswith("point_xy.urdf")
+
+
+def test_a_robot_name_is_a_name_not_a_pattern(tmp_path: Path) -> None:
+    """`urdf: "*"` once matched every bundled robot and silently loaded the first."""
+    import pytest
+
+    lab = tmp_path / "lab"
+    shutil.copytree(MODELS / "seed_lab", lab)
+    scene = lab / "scene.yaml"
+    scene.write_text(scene.read_text().replace("urdf: ../robots/point_xy/point_xy.urdf", 'urdf: "*"'))
+    with pytest.raises(lgp.InputError, match=r"robots\.r\.urdf: URDF .* not found; bundled robots: "):
+        lgp.load(lab)
