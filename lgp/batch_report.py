@@ -23,6 +23,7 @@ from typing import Any
 from lgp.batch.results_file import newest, scan
 from lgp.batch.worker import problem_name
 from lgp.errors import InputError
+from lgp.output_files import check_writable
 
 #: the stage times of a record's "times" drawn, in pipeline order, with their legend labels
 STAGES = (("keyframes_s", "keyframes"), ("path_s", "path"), ("certificate_s", "certificate"))
@@ -47,8 +48,7 @@ def write_report(results: str, out: str) -> int:
     found = scan(Path(results))
     if not Path(results).is_file() or not found.records:
         raise InputError(results, "no records (is this the --out file of lgp batch?)")
-    if not Path(out).resolve().parent.is_dir():
-        raise InputError(out, f"cannot write: folder {Path(out).resolve().parent} does not exist")
+    check_writable(out)
     problems = group(list(newest(found.records).values()))
     Path(out).write_text(page(results, problems, found.torn))
     tasks = sum(len(p.records) for p in problems)

@@ -9,11 +9,11 @@ import json
 import os
 import sys
 import time
-from pathlib import Path
-from typing import NoReturn
+from typing import NoReturn, TextIO
 
 from lgp.bundled import models_dir
 from lgp.errors import LgpError
+from lgp.output_files import check_writable
 
 DEFAULT_PROBLEM = models_dir() / "seed_lab"
 
@@ -183,7 +183,7 @@ def _solve(args: argparse.Namespace) -> int:
                                max_states=args.max_states, nlp=nlp,
                                action_cost_weight=args.action_cost_weight)
     for out in (args.json, args.html, args.save_skeleton):
-        _check_writable(out)
+        check_writable(out)
     problem = lgp.load(args.problem or DEFAULT_PROBLEM)
     skeleton = lgp.read_skeleton(args.skeleton, problem) if args.skeleton else None
     t_load = time.perf_counter() - t0
@@ -199,7 +199,7 @@ def _solve(args: argparse.Namespace) -> int:
         print_result(problem, result, file=report)
     except BrokenPipeError:  # `lgp solve | head`: still write the outputs and keep the exit code true
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
-    _write_outputs(args, problem, result, options)
+    _write_outputs(args, problem, result, options, report)
     return 0 if result.status == "solved" else 1
 
 
@@ -223,23 +223,8 @@ def _verify(args: argparse.Namespace) -> int:
     return 0 if cert.ok else 1
 
 
-def _check_writable(path: str | None) -> None:
-    """Fail before solving, not after, when an output file cannot be written."""
-    if path is None or path == "-":
-        return
-    target = Path(path)
-    folder = target.resolve().parent
-    if target.is_dir():
-        raise LgpError(f"{path}: cannot write: it is a folder")
-    if target.exists() and not target.is_file():
-        raise LgpError(f"{path}: cannot write: not a regular file")
-    if not folder.is_dir():
-        raise LgpError(f"{path}: cannot write: folder {folder} does not exist")
-    if not os.access(folder, os.W_OK) or (target.exists() and not os.access(target, os.W_OK)):
-        raise LgpError(f"{path}: cannot write: permission denied")
-
-
-def _write_outputs(args: argparse.Namespace, problem, result, options) -> None:  # type: ignore[no-untyped-def]
+def _write_outputs(args: argparse.Namespace, problem, result, options,  # type: ignore[no-untyped-def]
+                   report: TextIO) -> None:
     from lgp.io.result_json import result_dict, write_result
 
     data = result_dict(problem, result, options)
@@ -250,7 +235,6 @@ def _write_outputs(args: argparse.Namespace, problem, result, options) -> None: 
     if args.html:
         from lgp.viz.outcome import html_outcome
 
-        report = sys.stderr if args.json == "-" else sys.stdout
         print(html_outcome(problem, result, args.html, data), file=report)
     if args.save_skeleton and result.best is not None:
         from lgp.problem.skeleton_file import write_skeleton

@@ -70,7 +70,7 @@ def run_local(tasks: list[Task], jobs: int, budget: float, crash: str | None,
     running: list[_Running] = []
     try:
         while queue or running:
-            while queue and len(running) < max(1, jobs):
+            while queue and len(running) < jobs:
                 running.append(_start(context, queue.popleft(), budget, crash))
             _wait_any(running)
             for worker in list(running):

@@ -40,8 +40,7 @@ def html_outcome(problem: Any, result: Any, path: str | Path, data: dict[str, An
     return f"animation {path}" + (f" ({what})" if what else "")
 
 
-def live_outcome(problem: Any, result: Any, data: dict[str, Any] | None = None,
-                 open_browser: bool = False) -> Any:
+def live_outcome(problem: Any, result: Any, data: dict[str, Any] | None = None) -> Any:
     """Show what `shown_data` picks in a new live viewer and return it (None, after printing why, when
     there is nothing to show)."""
     from lgp.viz.live import show
@@ -52,4 +51,4 @@ def live_outcome(problem: Any, result: Any, data: dict[str, Any] | None = None,
         return None
     if what:
         print(f"live view {what}")
-    return show(shown, open_browser)
+    return show(shown)
