@@ -22,10 +22,10 @@ from lgp.refinement.driver import (
     check_start,
     decode,
     floating_goal,
-    limits_of,
     refine,
     refine_within,
 )
+from lgp.refinement.stage import limits_of
 from lgp.resources import active
 from lgp.search.anytime import SearchOutcome, stage_limit, tree_search
 from lgp.search.events import Event, Progress, quiet

@@ -22,18 +22,17 @@ from lgp.problem import Problem
 from lgp.refinement.blame import action_violations, collision_context
 from lgp.refinement.layout import Layout
 from lgp.refinement.named_rows import NamedRows
-from lgp.refinement.nlp import FEASIBLE_STOPS, MEMORY_CAP, NlpResult, solve_program
+from lgp.refinement.nlp import MEMORY_CAP, NlpResult
 from lgp.refinement.options import RefineOptions, path_hessian
 from lgp.refinement.program import (
     ACTIVE_WINDOW,
-    Candidates,
     Program,
-    build_program,
-    candidates,
     path_rows,
     skeleton_rows,
 )
-from lgp.resources import GB, LimitHit, Limits, active, check, checkpoint
+from lgp.refinement.segments import segment_approaches, segmented, solve_segments
+from lgp.refinement.stage import limits_of, solve_stage
+from lgp.resources import LimitHit, active, check, checkpoint
 from lgp.verify.certificate import Certificate, certify
 
 #: IPOPT statuses that mean the time ran out, not that the program is infeasible
@@ -120,11 +119,6 @@ def stopped(hit: LimitHit, x: np.ndarray) -> NlpResult:
     """The result of a stage that a limit stopped before IPOPT ran."""
     status = MEMORY_CAP if hit.kind == "memory" else OUT_OF_TIME[0]
     return NlpResult(False, status, 0, float("nan"), float("inf"), "", 0.0, x)
-
-
-def limits_of(options: RefineOptions, deadline: float | None) -> Limits:
-    cap = None if options.max_memory_gb is None else int(options.max_memory_gb * GB)
-    return Limits(deadline, cap)
 
 
 @dataclass
@@ -223,7 +217,7 @@ def keyframe_bound(problem: Problem, skeleton: Skeleton, options: RefineOptions,
         x0 = _restart(world, q0.ravel(), rng) if attempt >= options.keyframe_attempts else \
             _perturbed(world, q0.ravel(), rng, RETRY_NOISE if attempt else WARM_NOISE)
         try:
-            prog, res = _solve_stage(world, layout, modes, switches, x0, options, options.keyframe_hessian,
+            prog, res = solve_stage(world, layout, modes, switches, x0, options, options.keyframe_hessian,
                                      deadline, named, ACTIVE_WINDOW)
         except LimitHit as hit:
             if best is None:
@@ -298,13 +292,11 @@ def _path_solution(problem: Problem, bound: KeyframeBound, options: RefineOption
     if options.homotopy == "auto":
         start = homotopy_start(problem, bound, start, options.seed, deadline)
     layout = Layout(len(skeleton), opts.steps, opts.substeps, approach_checks(len(skeleton), opts.steps))
-    switches, modes = problem.modes(skeleton)
     x0 = _perturbed(world, start, skeleton_rng(skeleton, options.seed + 1))
-    # the approach rows take path points only: the same for every densified layout, built once
-    checkpoint("the approach rows")
-    approach = path_rows(world, layout, modes, switches, dict(problem.refinement.approach),
-                         dict(problem.refinement.approach_axis))
-    sol = _path(problem, sol, layout, x0, options, deadline, t1, named=bound.named, approach=approach)
+    rows = _path_rows(problem, bound, layout)
+    if rows.segments is not None:  # the keyframes are held: exactly the keyframe program's
+        x0.reshape(layout.points, world.nq)[layout.keyframes()] = bound.q
+    sol = _path(problem, sol, layout, x0, options, deadline, t1, "path", rows)
     stage = "path"
     before: tuple[float, tuple[float, ...]] = (np.inf, ())
     for r in range(REPAIR_ROUNDS):
@@ -317,13 +309,19 @@ def _path_solution(problem: Problem, bound: KeyframeBound, options: RefineOption
         layout = replace(layout, substeps=(opts.substeps + 1) * REPAIR_SUBSTEPS - 1) if r == 0 else \
             replace(layout, extra=tuple(sorted(set(layout.extra) | _around(cuts, layout))))
         x, stage = sol.stages[stage].x, "path_dense" if r == 0 else f"path_dense_{r + 1}"
+        which = sorted({min(int(t // opts.steps), len(skeleton) - 1) for t in cuts})  # the segments cut
         repaired = _path(problem, replace(sol, stages=dict(sol.stages)), layout, x, options, deadline, t1,
-                         stage, bound.named, approach)
+                         stage, rows, which)
         if repaired.status == "infeasible" and r == 0:
             # stuck where it cut through: from the warm start instead
             stage = "path_dense_from_start"
-            repaired = _path(problem, replace(sol, stages=dict(sol.stages)), layout, x0, options, deadline,
-                             t1, stage, bound.named, approach)
+            x_from = x.copy()
+            for j in which:  # (the segments not cut keep their solution)
+                span = slice(j * opts.steps * world.nq, ((j + 1) * opts.steps + 1) * world.nq)
+                x_from[span] = x0[span]
+            x_from = x_from if rows.segments is not None else x0
+            repaired = _path(problem, replace(sol, stages=dict(sol.stages)), layout, x_from, options,
+                             deadline, t1, stage, rows, which)
         if repaired.status not in ("solved", "uncertified"):
             break
         sol = repaired
@@ -393,14 +391,44 @@ def _around(cuts: tuple[float, ...], layout: Layout) -> set[float]:
     return {round(t + d, 4) for t in cells for d in (-h, 0.0, h)}
 
 
+@dataclass(frozen=True)
+class PathRows:
+    """The rows of a path program besides its distance rows: the skeleton's named rows and the
+    approach rows of the whole path (one joint program), or, for a path solved segment by
+    segment with its keyframes held (lgp.refinement.segments), each segment's approach rows.
+    The approach rows take path points only: the same for every densified layout."""
+
+    named: NamedRows | None
+    approach: NamedRows | None
+    segments: list[NamedRows | None] | None = None
+
+
+def _path_rows(problem: Problem, bound: KeyframeBound, layout: Layout) -> PathRows:
+    checkpoint("the approach rows")
+    switches, modes = problem.modes(bound.skeleton)
+    args = (problem.world, layout, modes, switches, dict(problem.refinement.approach),
+            dict(problem.refinement.approach_axis))
+    if segmented(layout.actions, layout.steps):
+        return PathRows(bound.named, None, segment_approaches(*args))
+    return PathRows(bound.named, path_rows(*args))
+
+
 def _path(problem: Problem, sol: Solution, layout: Layout, x0: np.ndarray, options: RefineOptions,
-          deadline: float | None, t1: float, stage: str = "path", named: NamedRows | None = None,
-          approach: NamedRows | None = None) -> Solution:
-    switches, modes = problem.modes(sol.skeleton)
-    hessian = path_hessian(options.path_hessian, layout.points * problem.world.nq)
+          deadline: float | None, t1: float, stage: str, rows: PathRows,
+          which: list[int] | None = None) -> Solution:
+    """Solve the path program from x0 into `sol` (its stage `stage`), then certify it; a path
+    solved segment by segment solves only segments `which` (all by default)."""
+    switches, modes, nq = *problem.modes(sol.skeleton), problem.world.nq
+    failed: int | None = None
     try:
-        prog, path = _solve_stage(problem.world, layout, modes, switches, x0, options, hessian, deadline,
-                                  named, options.path_window, approach)
+        if rows.segments is None:
+            hessian = path_hessian(options.path_hessian, layout.points * nq)
+            prog, path = solve_stage(problem.world, layout, modes, switches, x0, options, hessian, deadline,
+                                     rows.named, options.path_window, rows.approach)
+        else:
+            hessian = path_hessian(options.path_hessian, (layout.steps - 1) * nq)
+            prog, path, failed = solve_segments(problem.world, layout, modes, switches, x0, options, hessian,
+                                                deadline, rows.segments, options.path_window, which)
     except LimitHit as hit:
         sol.stages[stage] = stopped(hit, x0)
         sol.status = failure_status(sol.stages[stage])
@@ -416,7 +444,8 @@ def _path(problem: Problem, sol: Solution, layout: Layout, x0: np.ndarray, optio
             spent = "budget spent" if sol.status == "budget" else "memory cap reached"
             sol.reason = f"{spent} in the {stage} program"
             return sol
-        sol.failed_action = int(np.argmax(action_violations(prog, path.x))) if len(sol.skeleton) else None
+        sol.failed_action = failed if rows.segments is not None else \
+            int(np.argmax(action_violations(prog, path.x))) if len(sol.skeleton) else None
         return sol
     return _certified(problem, sol, prog, path, modes, switches, time.perf_counter())
 
@@ -426,54 +455,6 @@ def failed_keyframes(bound: KeyframeBound, reason: str | None = None) -> Solutio
     return Solution(bound.skeleton, failure_status(bound.result), reason=reason or bound.reason(),
                     stages={"keyframes": bound.result}, times={"keyframes_s": bound.time_s},
                     failed_action=bound.blame)
-
-
-def _solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None],
-                 x0: np.ndarray, options: RefineOptions, hessian: str,
-                 deadline: float | None, named: NamedRows | None, window: float,
-                 approach: NamedRows | None = None) -> tuple[Program, NlpResult]:
-    """Solve with the distance rows within `window` [m] of their margin at the warm start; if
-    a row left out ends up violated, add the rows near the solution and solve again from it
-    (at most three rounds). A solution IPOPT stopped short of optimal (FEASIBLE_STOPS) is
-    solved once more from itself, so that it converges. IPOPT stops at the deadline."""
-    initial = candidates(world, layout, modes, switches, window)
-    named = named if named is not None else skeleton_rows(world, modes, switches)
-    polished: tuple[Program, NlpResult] | None = None
-    limits = limits_of(options, deadline)
-    cands: Candidates | None = initial
-    active = initial.near(x0, window)
-    for _ in range(3):
-        if _stop(limits, polished):
-            return polished  # type: ignore[return-value]
-        prog = build_program(world, layout, modes, switches, x0=x0, active=active, cands=cands, named=named,
-                             approach=approach)
-        if _stop(limits, polished):
-            return polished  # type: ignore[return-value]
-        res = solve_program(prog, replace(options.nlp, hessian=hessian, deadline=deadline,
-                                          max_memory_bytes=limits.max_memory_bytes))
-        cands = prog.candidates
-        if polished is not None and not res.success:
-            return polished  # the polish lost feasibility: keep what it started from
-        if res.success and res.status in FEASIBLE_STOPS and polished is None:
-            polished, x0 = (prog, res), res.x  # short of optimal: once more from where it stopped
-            continue
-        if not res.success or cands is None or prog.active is None or prog.active.all():
-            break
-        d = cands.distances(res.x)
-        if not (~prog.active & (d < cands.margins - 1e-6)).any():
-            break
-        active, x0 = prog.active | (d < cands.margins + window), res.x
-    return prog, res
-
-
-def _stop(limits: Limits, polished: tuple[Program, NlpResult] | None) -> bool:
-    """Once a limit is hit: True if a solution is in hand (`polished`, kept instead of its
-    polish), else raise LimitHit."""
-    if limits.hit() is None:
-        return False
-    if polished is None:
-        check(limits, "program construction")
-    return True
 
 
 def _certified(problem: Problem, sol: Solution, prog: Program, res: NlpResult, modes: list[Mode],

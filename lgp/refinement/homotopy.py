@@ -26,9 +26,9 @@ margin is its signed distance against the margin). Pairs between two robots' bod
 checked in Python with `PairDistance`, bounding spheres first. `SegmentValidity.slack` gives
 exact distances (`PairDistance`) for diagnostics and tests.
 
-Joints: only the coordinates that differ between q_a and q_b by more than `JOINT_EPS` are
-planned; the others stay at q_a's values. Finger coordinates are never planned: they keep
-q_a's values along the plan and the last point is q_b itself.
+Joints: every coordinate of each robot that moves (some coordinate differs between q_a and q_b
+by more than `JOINT_EPS`) is planned; other robots stay at q_a's values. Finger coordinates are
+never planned: they keep q_a's values along the plan and the last point is q_b itself.
 """
 
 from __future__ import annotations
@@ -94,6 +94,15 @@ class _Pair:
         return f"{self.a} vs {self.b}"
 
 
+def _robots_coordinates(world: World, changed: np.ndarray) -> np.ndarray:
+    """Every coordinate of each robot one of whose coordinates `changed`: a motion between two
+    keyframes at the same height still needs the height to get over what stands between
+    (measured: gantry_tight's carry planned in x alone found no path in its second)."""
+    out = [np.arange(sl.start, sl.stop) for sl in world.q_slices.values()
+           if np.isin(changed, np.arange(sl.start, sl.stop)).any()]
+    return np.concatenate(out) if out else np.zeros(0, dtype=int)
+
+
 def _sphere(geom: coal.CollisionGeometry) -> tuple[np.ndarray, float]:
     """Local centre (3,) and radius [m] of a sphere bounding a coal geometry."""
     geom.computeLocalAABB()
@@ -133,7 +142,7 @@ class SegmentValidity:
         self.fingers = np.array(sorted(world.q_slices[n].start + f for n, r in world.robots.items()
                                        for f in r.finger_idx), dtype=int)
         changed = np.flatnonzero(np.abs(self.q_b - self.q_a) > JOINT_EPS)
-        self.dims = np.setdiff1d(changed, self.fingers)  # the coordinates planned
+        self.dims = np.setdiff1d(_robots_coordinates(world, changed), self.fingers)  # the coordinates planned
         self.pairs = self._rules(margin, set(skip))
         self.solvers = [PairDistance(world.shapes[p.a], world.shapes[p.b]) for p in self.pairs]
         self._build_models(frames, changed)

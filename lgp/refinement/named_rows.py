@@ -101,6 +101,13 @@ def named_rows(x: ca.MX, rows: Any, lbg: np.ndarray, ubg: np.ndarray, blocks: li
                      build_s=time.perf_counter() - t0)
 
 
+def no_rows() -> NamedRows:
+    """NamedRows without a row (a program part whose keyframes are held fixed)."""
+    z = ca.SX.sym("z", 0)
+    return NamedRows(ca.Function("named_rows", [z], [ca.SX(0, 1)]), np.zeros(0, dtype=int), np.zeros(0),
+                     np.zeros(0), [], [], direct=True)
+
+
 #: random points at which a row's gradient must vanish to count as constant
 IDENTITY_SAMPLES = 3
 

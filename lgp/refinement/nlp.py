@@ -45,6 +45,16 @@ class NlpOptions:
     # takes 2-3x fewer keyframe iterations than IPOPT's default "primal" (tower-3: 15-42
     # instead of 41-122; non-monotonic: 13-20 instead of 32-54), paths about as many
     alpha_for_y: str = "min-dual-infeas"
+    # IPOPT's "acceptable" stop: `acceptable_iter` iterations in a row within `acceptable_violation`
+    # [m or rad] of feasible whose cost changes by less than `acceptable_change` (relative) and whose
+    # overall error is within `acceptable_tol`. Measured on panda_tower4_blocked's path (seed 1):
+    # feasible and flat in cost from iteration ~220 while the dual infeasibility stalls near 1e-3
+    # (coal's distance gradients jump between faces), so it ran to the 300-iteration limit and a
+    # polish of 300 more; with the stop, 212 iterations
+    acceptable_tol: float = 1e-2
+    acceptable_iter: int = 10
+    acceptable_violation: float = 1e-5
+    acceptable_change: float = 1e-5
     deadline: float | None = None  # time.perf_counter() at which IPOPT stops (Maximum_WallTime_Exceeded)
     max_memory_bytes: int | None = None  # resident memory at which IPOPT stops (MEMORY_CAP)
 
@@ -52,6 +62,10 @@ class NlpOptions:
         number("max_iter", self.max_iter, 0, 10**6, integer=True)
         number("tol", self.tol, 1e-14, 1.0)
         number("constr_tol", self.constr_tol, 1e-14, 1.0)
+        number("acceptable_tol", self.acceptable_tol, 1e-14, 1e20)
+        number("acceptable_iter", self.acceptable_iter, 0, 10**6, integer=True)
+        number("acceptable_violation", self.acceptable_violation, 1e-14, 1.0)
+        number("acceptable_change", self.acceptable_change, 0.0, 1e20)
         choice("hessian", self.hessian, HESSIANS)
         number("print_level", self.print_level, 0, 12, integer=True)
         choice("alpha_for_y", self.alpha_for_y, ("primal", "bound-mult", "min", "max", "full",
@@ -208,4 +222,8 @@ def _ipopt_opts(options: NlpOptions) -> dict:
         "ipopt.hessian_approximation": "limited-memory" if options.hessian == "limited-memory" else "exact",
         "ipopt.mu_strategy": "adaptive",
         "ipopt.alpha_for_y": options.alpha_for_y,
+        "ipopt.acceptable_tol": options.acceptable_tol,
+        "ipopt.acceptable_iter": options.acceptable_iter,
+        "ipopt.acceptable_constr_viol_tol": options.acceptable_violation,
+        "ipopt.acceptable_obj_change_tol": options.acceptable_change,
     }

@@ -8,7 +8,9 @@ Rules of the trajectory program (the certificate has its own, lgp.verify):
 - an object never collides with what it rests on; it keeps `margin` from obstacles while
   held, but only 0 from bodies that serve as supports (it must come down onto them); a held
   object keeps `margin` from other objects too, but only 0 on the step that lifts it off
-  after its grasp and on the step that sets it down before its release (`settling`);
+  after its grasp and on the step that sets it down before its release (`settling`); on the
+  lift the bound ramps back up to `margin` by the step's end (`ramp`, lgp.refinement.program),
+  so the lifted object cannot hug a neighbour's corner between check points;
 - two static bodies (obstacles, resting objects) are checked once per mode, at its keyframe.
 """
 
@@ -40,6 +42,9 @@ class Pair:
     margin: float
     moving: bool
     slides: bool = False
+    #: > 0: a pair relaxed on the step after a grasp (a lifted object and another object): its
+    #: bound climbs from contact at the keyframe to `ramp` [m] at the step's end
+    ramp: float = 0.0
 
 
 def segment_pairs(world: World, switches: list[Switch | None], modes: list[Mode], segment: int,
@@ -48,7 +53,13 @@ def segment_pairs(world: World, switches: list[Switch | None], modes: list[Mode]
     order, on its last step (`ahead`) or its first (`behind`) or elsewhere (lgp.refinement.contacts)."""
     return mode_pairs(world, modes[segment], hand_free(switches, modes, segment), margin,
                       hand_near(switches, modes, segment, ahead, behind),
-                      settling(switches, segment, ahead, behind))
+                      settling(switches, segment, ahead, behind), lifted(switches, segment, behind))
+
+
+def lifted(switches: list[Switch | None], segment: int, behind: bool) -> set[str]:
+    """The object grasped at keyframe j, on the first step of segment j (`behind`)."""
+    _, prev = adjacent_switches(switches, segment, False, behind)
+    return {prev.object} if prev is not None and prev.kind == "grasp" else set()
 
 
 def settling(switches: list[Switch | None], segment: int, ahead: bool, behind: bool) -> set[str]:
@@ -65,12 +76,14 @@ def settling(switches: list[Switch | None], segment: int, ahead: bool, behind: b
 
 def mode_pairs(world: World, mode: Mode, held: set[tuple[str, str]], margin: float,
                near: set[tuple[str, str]] = frozenset(),  # type: ignore[assignment]
-               settle: set[str] = frozenset()) -> list[Pair]:  # type: ignore[assignment]
+               settle: set[str] = frozenset(),  # type: ignore[assignment]
+               lift: set[str] = frozenset()) -> list[Pair]:  # type: ignore[assignment]
     """Every pair that must keep apart in `mode`, in a deterministic order; hands holding an
     object (`held`) are free against it, hands near one (`near`) keep margin 0 from it, held
-    objects being set down or lifted off (`settle`) keep 0 from other objects."""
+    objects being set down or lifted off (`settle`) keep 0 from other objects, ramping back to
+    `margin` over the lift (`lift`)."""
     pairs = _robot_pairs(world, held, near, margin)
-    pairs += _object_pairs(world, mode, margin, settle)
+    pairs += _object_pairs(world, mode, margin, settle, lift)
     return pairs
 
 
@@ -94,7 +107,7 @@ def _robot_pairs(
     return pairs
 
 
-def _object_pairs(world: World, mode: Mode, margin: float, settle: set[str]) -> list[Pair]:
+def _object_pairs(world: World, mode: Mode, margin: float, settle: set[str], lift: set[str]) -> list[Pair]:
     supports = {world.body_of_support(s.name) for s in world.scene.supports} - {None}
     objects = [b.name for b in world.scene.objects]
     pairs: list[Pair] = []
@@ -111,7 +124,8 @@ def _object_pairs(world: World, mode: Mode, margin: float, settle: set[str]) -> 
                 continue
             held = [x for x in (b, c) if mode.is_held(x)]
             apart = margin if held and not set(held) & settle else CONTACT
-            pairs.append(Pair(("object", b), ("object", c), apart, bool(held)))
+            ramp = margin if set(held) & lift else 0.0
+            pairs.append(Pair(("object", b), ("object", c), apart, bool(held), ramp=ramp))
     return pairs
 
 

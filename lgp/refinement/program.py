@@ -76,7 +76,7 @@ class Program:
         parts = [(self.named, self.named_cols.tolist())]  # type: ignore[union-attr]
         if self.approach is not None:
             parts.append((self.approach, self.approach.cols.tolist()))
-        return parts  # type: ignore[return-value]
+        return [(p, cols) for p, cols in parts if p.size]  # type: ignore[union-attr,misc]
 
     @property
     def named_size(self) -> int:
@@ -252,20 +252,24 @@ def _circle_rows(b: _Builder, points: range | list[int]) -> list[tuple[str, Any,
 
 def path_rows(world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None],
               distance: dict[str, float] | None = None,
-              axis: dict[str, str] | None = None) -> NamedRows | None:
+              axis: dict[str, str] | None = None, points: range | None = None) -> NamedRows | None:
     """The approach rows of a path program (lgp.refinement.approach) on x itself (None: none);
-    `distance[grasp kind]` [m], the declaration's defaults if not given. They shape the path,
-    they are not part of R(s): rows no joint can change are dropped, and those that then fail
-    (a planar arm cannot set an object down vertically) are left out rather than refuting."""
-    specs = approaches(layout, modes, switches, dict(APPROACH) if distance is None else distance, axis)
-    if not specs and not world.circle_pairs():
+    `distance[grasp kind]` [m], the declaration's defaults if not given; `points`: only the rows
+    of those path points. They shape the path, they are not part of R(s): rows no joint can
+    change are dropped, and those that then fail (a planar arm cannot set an object down
+    vertically) are left out rather than refuting."""
+    keys = set(layout.keyframes())  # (the skeleton's rows hold there)
+    points = points if points is not None else range(1, layout.points)
+    distance = dict(APPROACH) if distance is None else distance
+    specs = [a for a in approaches(layout, modes, switches, distance, axis) if a.point in points]
+    circles = [i for i in points if i not in keys] if world.circle_pairs() else []
+    if not specs and not circles:
         return None
     b = _Builder(world, layout, modes, switches)
     for a in specs:
         checkpoint("the approach rows")
         b.rows += approach_rows(a, b.gripper_column, lambda r, i: b.q[world.q_slices[r], i])
-    keys = set(layout.keyframes())  # (the skeleton's rows hold there)
-    b.rows += _circle_rows(b, [i for i in range(1, layout.points) if i not in keys])
+    b.rows += _circle_rows(b, circles)
     return named_rows(b.x, *_stack_rows(b), direct=True)
 
 
@@ -340,11 +344,20 @@ def _active_pairs(b: _Builder, c: CheckPoint, cache: dict[tuple, list[Pair]]) ->
     common = set.intersection(*[set(d) for d in per_segment])
     at_keyframe = c.is_point and c.index % b.layout.steps == 0
     active = {k: max(CONTACT if at_keyframe or per_segment[0][k].slides else CONTACT_CLEARANCE,
-                     min(d[k].margin for d in per_segment)) for k in common if per_segment[0][k].moving}
+                     min(d[k].margin for d in per_segment), _ramped(b, c, per_segment[0][k]))
+              for k in common if per_segment[0][k].moving}
     last = c.segments[-1]
     if c.is_point and c.index == b.layout.keyframe(last) and last > 0:
         active.update({(p.a, p.b): p.margin for p in _segment_pairs(b, c, last, cache) if not p.moving})
     return active
+
+
+def _ramped(b: _Builder, c: CheckPoint, p: Pair) -> float:
+    """A lifted pair's bound at check point c (lgp.refinement.pairs): `p.ramp` times how far
+    along the lift step c lies (0 at the grasp keyframe, 1 at the next path point)."""
+    if not p.ramp or c.is_point and c.index % b.layout.steps == 0:
+        return -np.inf
+    return p.ramp * min(1.0, c.index + c.alpha - b.layout.keyframe(c.segments[0]))
 
 
 def _collisions(b: _Builder, window: float) -> Candidates:

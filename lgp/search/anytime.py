@@ -18,7 +18,8 @@ from dataclasses import dataclass, field
 
 from lgp.logic.skeletons import SearchSpace, Skeleton, StateGraph, space_of
 from lgp.problem import Problem
-from lgp.refinement.driver import Solution, failed_keyframes, limits_of, refined_path
+from lgp.refinement.driver import Solution, failed_keyframes, refined_path
+from lgp.refinement.stage import limits_of
 from lgp.resources import Limits
 from lgp.search.bounds import PrefixBounds
 from lgp.search.events import Event, Progress, quiet

@@ -1,0 +1,117 @@
+"""One stage of a refinement solved by IPOPT with an active set of distance rows: the program
+holds only the rows near their margin at the warm start, and rows left out that end up
+violated are added and the program solved again (`solve_stage`). A stage may be restricted
+to a part of the path (`Part`: some path points free, the others held at their warm-start
+values, and only the rows of check points among them), which is how the path program is
+solved segment by segment (lgp.refinement.segments)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from lgp.geometry.world import World
+from lgp.modes.modes import Mode, Switch
+from lgp.refinement.layout import Layout
+from lgp.refinement.named_rows import NamedRows
+from lgp.refinement.nlp import NlpResult, solve_program
+from lgp.refinement.options import RefineOptions
+from lgp.refinement.program import Candidates, Program, build_program, candidates, skeleton_rows
+from lgp.resources import GB, Limits, check
+
+#: IPOPT stops of a feasible iterate short of any convergence test, which a polish solves once
+#: more from itself (an "acceptable" stop has passed IPOPT's acceptable-level tests: no polish)
+UNCONVERGED = ("Maximum_Iterations_Exceeded", "Restoration_Failed")
+#: rounds of adding violated rows left out
+ROUNDS = 3
+
+
+@dataclass(frozen=True)
+class Part:
+    """The part of a program a stage solves: `free` (N+1,) the path points that are decision
+    variables (the rest keep their warm-start values), `rows` which candidates it may hold."""
+
+    free: np.ndarray
+    rows: np.ndarray
+
+
+def limits_of(options: RefineOptions, deadline: float | None) -> Limits:
+    cap = None if options.max_memory_gb is None else int(options.max_memory_gb * GB)
+    return Limits(deadline, cap)
+
+
+def solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None],
+                x0: np.ndarray, options: RefineOptions, hessian: str,
+                deadline: float | None, named: NamedRows | None, window: float,
+                approach: NamedRows | None = None, initial: Candidates | None = None,
+                part: Part | None = None) -> tuple[Program, NlpResult]:
+    """Solve with the distance rows within `window` [m] of their margin at the warm start; if
+    a row left out ends up violated, add the rows near the solution and solve again from it
+    (at most ROUNDS rounds). A solution IPOPT stopped short of convergence (UNCONVERGED) that
+    violates no row left out is solved once more from itself, so that it converges; if that
+    polish fails, the solution it started from stands. IPOPT stops at the deadline.
+    `initial`: the candidates if already built; `part`: only that part is solved."""
+    initial = initial if initial is not None else candidates(world, layout, modes, switches, window)
+    named = named if named is not None else skeleton_rows(world, modes, switches)
+    allowed = part.rows if part is not None else np.ones(initial.margins.size, dtype=bool)
+    polished: tuple[Program, NlpResult] | None = None
+    limits = limits_of(options, deadline)
+    cands: Candidates | None = initial
+    active = initial.near(x0, window) & allowed
+    for _ in range(ROUNDS):
+        if _stop(limits, polished):
+            return polished  # type: ignore[return-value]
+        prog = build_program(world, layout, modes, switches, x0=x0, active=active, cands=cands, named=named,
+                             approach=approach)
+        prog = prog if part is None else held_outside(prog, x0, part.free)
+        if _stop(limits, polished):
+            return polished  # type: ignore[return-value]
+        res = solve_program(prog, replace(options.nlp, hessian=hessian, deadline=deadline,
+                                          max_memory_bytes=limits.max_memory_bytes))
+        cands = prog.candidates
+        if polished is not None and not res.success:
+            return polished  # the polish lost feasibility: keep what it started from (all rows checked)
+        if not res.success:
+            break
+        missed = _missed(prog, res.x, allowed, window)
+        if missed is not None:
+            active, x0 = prog.active | (missed & allowed), res.x
+            continue
+        if res.status in UNCONVERGED and polished is None:
+            polished, x0 = (prog, res), res.x  # short of convergence: once more from where it stopped
+            continue
+        break
+    return prog, res
+
+
+def _missed(prog: Program, x: np.ndarray, allowed: np.ndarray, window: float) -> np.ndarray | None:
+    """If a row the program left out (among `allowed`) is violated at x: the rows within
+    `window` [m] of their margin there, to add; else None."""
+    cands = prog.candidates
+    if cands is None or prog.active is None or prog.active[allowed].all():
+        return None
+    d = cands.distances(x)
+    if not (~prog.active & allowed & (d < cands.margins - 1e-6)).any():
+        return None
+    out: np.ndarray = d < cands.margins + window
+    return out
+
+
+def held_outside(prog: Program, x: np.ndarray, free: np.ndarray) -> Program:
+    """The program with every path point but the `free` ones held at its value in x (equal
+    bounds: IPOPT takes them as parameters)."""
+    held = np.repeat(~free, prog.nq)
+    lbx, ubx = prog.lbx.copy(), prog.ubx.copy()
+    lbx[held] = ubx[held] = np.clip(np.asarray(x, dtype=float)[held], prog.lbx[held], prog.ubx[held])
+    return replace(prog, lbx=lbx, ubx=ubx, x0=np.asarray(x, dtype=float))
+
+
+def _stop(limits: Limits, polished: tuple[Program, NlpResult] | None) -> bool:
+    """Once a limit is hit: True if a solution is in hand (`polished`, kept instead of its
+    polish), else raise LimitHit."""
+    if limits.hit() is None:
+        return False
+    if polished is None:
+        check(limits, "program construction")
+    return True
