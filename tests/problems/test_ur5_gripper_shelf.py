@@ -1,0 +1,75 @@
+"""The bundled problem ur5_gripper_shelf (issue 9), written from its description as an outside user
+would: the UR5 with example-robot-data's gripper (`model: ur5_gripper`) puts a 5 cm box from the
+table onto a shelf board 20 cm above it, behind a 3 cm lip along the board's front edge.
+
+The scene is checked against that description (so an edit that drops the lip or moves the shelf
+out of reach fails here), its start is accepted, and the search is asked to solve and certify it
+at seed 0. When it was written it solved on 1 of seeds 0-9 (seed 9, by a 4-action skeleton): at
+seed 0 the keyframe program stops at its iteration limit with the placed box's corner 8 mm into
+the lip (the start pose holds the tool right above the lip), so that test is a strict xfail: it
+fails as soon as the solve succeeds, and the mark is then to be removed.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+NAME = "ur5_gripper_shelf"
+#: the UR5's reach from its shoulder axis [m] (Universal Robots' data sheet: 850 mm)
+REACH = 0.85
+LIP_HEIGHT = 0.03
+
+
+def _box(scene, name: str) -> tuple[np.ndarray, np.ndarray]:  # type: ignore[no-untyped-def]
+    """(lowest corner, highest corner) [m] of an axis-aligned box body of the scene."""
+    body = scene.body(name)
+    pose = np.asarray(body.pose, float)  # 4 x 4
+    assert body.shape == "box" and np.allclose(pose[:3, :3], np.eye(3)), name
+    centre, half = pose[:3, 3], np.asarray(body.size, float) / 2
+    return centre - half, centre + half
+
+
+def test_the_scene_is_the_one_described(loaded) -> None:  # type: ignore[no-untyped-def]
+    """A 5 cm box on the table; the board 15-30 cm above the table, within reach; the lip 3 cm
+    tall, standing on the board along its front edge (the edge nearest the robot's base)."""
+    scene = loaded(NAME).scene
+    _, table_hi = _box(scene, "table")
+    board_lo, board_hi = _box(scene, "shelf")
+    lip_lo, lip_hi = _box(scene, "lip")
+    b1_lo, b1_hi = _box(scene, "b1")
+    assert np.allclose(b1_hi - b1_lo, 0.05) and b1_lo[2] == pytest.approx(table_hi[2])
+    assert 0.15 <= board_hi[2] - table_hi[2] <= 0.30
+    assert lip_hi[2] - lip_lo[2] == pytest.approx(LIP_HEIGHT) and lip_lo[2] == pytest.approx(board_hi[2])
+    assert lip_lo[0] == pytest.approx(board_lo[0]) and lip_hi[0] - lip_lo[0] <= 0.02  # thin, on the front
+    assert lip_lo[1] <= board_lo[1] + 1e-9 and lip_hi[1] >= board_hi[1] - 1e-9  # along the whole edge
+    assert board_lo[0] > 0.0  # the front edge faces the base at the origin
+    shoulder = np.array([0.0, 0.0, 0.089159])  # the UR5's shoulder axis above its base
+    for x in (board_lo[0], board_hi[0]):
+        for y in (board_lo[1], board_hi[1]):
+            assert np.linalg.norm(np.array([x, y, board_hi[2] + 0.05]) - shoulder) < REACH
+
+
+def test_start_is_accepted(loaded) -> None:  # type: ignore[no-untyped-def]
+    """The start pose collides with nothing and s_0 holds in it."""
+    import lgp.solver
+
+    lgp.solver.check_start(loaded(NAME))
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="seed 0: keyframes infeasible at place(ur5,b1,shelf): the placed box's "
+                          "corner stays 8 mm into the lip (IPOPT's iteration limit); 1/10 seeds solve")
+def test_search_solves_and_certifies_at_seed_0(loaded) -> None:  # type: ignore[no-untyped-def]
+    from outside.recheck import recheck
+
+    import lgp
+    from lgp.io.result_json import result_dict
+
+    problem, options = loaded(NAME), lgp.SolveOptions(seed=0)
+    result = lgp.solve(problem, options)
+    assert result.status == "solved", result.reason
+    best = result.best
+    assert best is not None and best.certificate.ok, best.certificate.summary()
+    assert problem.task.goal.satisfied(best.skeleton.states[-1])
+    assert recheck(result_dict(problem, result, options)) == []
