@@ -18,10 +18,12 @@ from typing import TYPE_CHECKING, Any
 from tqdm import tqdm
 
 if TYPE_CHECKING:  # lgp itself is imported in the worker, so that its import time is measured
+    from lgp.geometry.world import World
+    from lgp.modes.trajectory import Trajectory
     from lgp.solver import Result
 
 COLUMNS = ("first_s", "best_s", "total_s", "keyframes_s", "path_s", "certificate_s", "key_iter", "path_iter",
-           "cost", "skeletons", "keyframe_programs", "pruned")
+           "cost", "hand_m", "skeletons", "keyframe_programs", "pruned")
 
 
 def bench_problem(
@@ -50,7 +52,7 @@ def bench_problem(
             if result.best is None:
                 failures.append(f"seed {s}: {result.status}: {result.reason}")
             else:
-                rows.append(_row(result, total))
+                rows.append(_row(result, total, problem.world))
     peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     out = {"problem": problem.name, "status": "solved" if rows else "failed", "solved": len(rows),
            "runs": runs, "peak_mb": peak_mb, "reason": failures[0] if failures else "", "load_s": load_s,
@@ -58,25 +60,45 @@ def bench_problem(
     return out | ({k: statistics.median(r[k] for r in rows) for k in COLUMNS} if rows else {})
 
 
-def _row(result: Result, total: float) -> dict[str, float]:
+def _row(result: Result, total: float, world: World) -> dict[str, float]:
     best, s = result.best, result.search
     assert best is not None  # rows are made of certified runs only
     return {"first_s": s["first_s"], "best_s": s["best_s"], "total_s": total,
             "keyframes_s": best.times["keyframes_s"], "path_s": best.times["path_s"],
             "certificate_s": best.times.get("certificate_s", 0.0),
             "key_iter": best.stages["keyframes"].iterations, "path_iter": best.stages["path"].iterations,
-            "cost": best.cost, "skeletons": s["skeletons"], "keyframe_programs": s["keyframe_programs"],
-            "pruned": s["pruned"]}
+            "cost": best.cost, "hand_m": hand_path_length(world, best.trajectory),
+            "skeletons": s["skeletons"], "keyframe_programs": s["keyframe_programs"], "pruned": s["pruned"]}
+
+
+def hand_path_length(world: World, traj: Trajectory | None) -> float:
+    """Length [m] of the path of every robot's gripper frame along a trajectory (straight
+    between its path points, as the trajectory moves), summed over the robots."""
+    import numpy as np
+    import pinocchio as pin
+
+    if traj is None:
+        return float("nan")
+    total = 0.0
+    for name, robot in world.robots.items():
+        data = robot.model.createData()
+        points = []
+        for q in traj.q[:, world.q_slices[name]]:
+            pin.framesForwardKinematics(robot.model, data, q)
+            points.append(np.array(data.oMf[robot.gripper_frame].translation))
+        total += float(np.linalg.norm(np.diff(np.array(points), axis=0), axis=1).sum())
+    return total
 
 
 def run_bench(problems: list[str], repeat: int, seed: int, top_k: int = 1, budget: float = 60.0,
               seeds: int = 1) -> int:
     runs = f"{repeat}" if seeds == 1 else f"{repeat} x seeds {seed}..{seed + seeds - 1}"
     print(f"{'problem':<20} {'solved':>6} {'first':>7} {'best':>7} {'keyframes':>9} {'path':>7} "
-          f"{'key+path':>8} {'iters':>8} {'cost':>7} {'certify':>7} {'tried':>5} {'kf-progs':>8} "
+          f"{'key+path':>8} {'iters':>8} {'cost':>7} {'hand m':>6} {'certify':>7} {'tried':>5} "
+          f"{'kf-progs':>8} "
           f"{'pruned':>6} {'peak MB':>7} {'load':>5} {'reload':>6}   (median over the certified runs of "
-          f"{runs}; times in ms; top-k {top_k}; load: lgp.load in a fresh process, imports included; "
-          "reload: again)", flush=True)
+          f"{runs}; times in ms; top-k {top_k}; hand m: the grippers' path length; load: lgp.load in a "
+          "fresh process, imports included; reload: again)", flush=True)
     context = multiprocessing.get_context("spawn")
     quiet = not sys.stderr.isatty()
     with tqdm(total=len(problems), unit="problem", file=sys.stderr, leave=False, disable=quiet) as bar:
@@ -101,6 +123,7 @@ def _line(r: dict[str, Any]) -> str:
     key_path = ms["keyframes_s"] + ms["path_s"]
     return (f"{r['problem']:<20} {rate:>6} {ms['first_s']:>7.0f} {ms['best_s']:>7.0f} "
             f"{ms['keyframes_s']:>9.0f} {ms['path_s']:>7.0f} {key_path:>8.0f} {iters} "
-            f"{float(r['cost']):>7.4f} {ms['certificate_s']:>7.0f} {int(r['skeletons']):>5} "
+            f"{float(r['cost']):>7.4f} {float(r['hand_m']):>6.2f} {ms['certificate_s']:>7.0f} "
+            f"{int(r['skeletons']):>5} "
             f"{int(r['keyframe_programs']):>8} {int(r['pruned']):>6} {float(r['peak_mb']):>7.0f}"
             f"{load}{failed}")

@@ -278,9 +278,9 @@ def _path_solution(problem: Problem, bound: KeyframeBound, options: RefineOption
     """The full path warm-started from feasible keyframes, then its certificate. A path whose
     only fault is a collision between its check points (a corner cut) is densified until it
     is certified, the rounds or the time run out, a round cuts as deep (within 10 %) at no new
-    place as the one before, or a round fails to solve: first with
-    `REPAIR_SUBSTEPS` times the check points per step, then with check points added where the
-    certificate found the cut (and around it), each round warm-started from the last (the
+    place as the one before, or a round fails to solve: first with `REPAIR_SUBSTEPS` times the
+    check points per step, each round with check points added where the certificate found the
+    cut (and around it), each round warm-started from the last (the
     first, if it fails from the path that cut through, from the path's own warm start)."""
     checkpoint("the path's warm start")
     skeleton = bound.skeleton
@@ -306,8 +306,9 @@ def _path_solution(problem: Problem, bound: KeyframeBound, options: RefineOption
                 (deadline is not None and time.perf_counter() >= deadline):
             break  # certified, failing otherwise, no deeper insight than the round before, or out of time
         before = (depth, cuts)
-        layout = replace(layout, substeps=(opts.substeps + 1) * REPAIR_SUBSTEPS - 1) if r == 0 else \
-            replace(layout, extra=tuple(sorted(set(layout.extra) | _around(cuts, layout))))
+        if r == 0:  # measured: the cuts' own points too take gantry_tight from 2 rounds to 1 (708 -> 496 ms)
+            layout = replace(layout, substeps=(opts.substeps + 1) * REPAIR_SUBSTEPS - 1)
+        layout = replace(layout, extra=tuple(sorted(set(layout.extra) | _around(cuts, layout))))
         x, stage = sol.stages[stage].x, "path_dense" if r == 0 else f"path_dense_{r + 1}"
         which = sorted({min(int(t // opts.steps), len(skeleton) - 1) for t in cuts})  # the segments cut
         repaired = _path(problem, replace(sol, stages=dict(sol.stages)), layout, x, options, deadline, t1,

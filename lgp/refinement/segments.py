@@ -31,9 +31,11 @@ from lgp.refinement.options import RefineOptions
 from lgp.refinement.program import Candidates, Program, candidates, path_rows
 from lgp.refinement.stage import Part, solve_stage
 
-#: skeletons of at least this many actions have their path solved segment by segment (measured,
-#: lgp bench: ...)
-SEGMENTED_ACTIONS = 6
+#: skeletons of at least this many actions have their path solved segment by segment. Measured
+#: (`lgp solve P --seed S`, seeds 0-3, median time to the first certified solution):
+#: panda_tower5 (10 actions) 3.9 s segmented, 54 s as one program; panda_tower3 (6 actions)
+#: 2.5 s segmented, 1.1 s as one
+SEGMENTED_ACTIONS = 8
 
 
 def segmented(actions: int, steps: int) -> bool:
