@@ -5,8 +5,10 @@ Rules of the trajectory program (the certificate has its own, lgp.verify):
   constrained against the object it holds (`held`), and keeps only a contact clearance from
   the object it approaches or has just released (`near`, lgp.refinement.contacts);
 - self-collision pairs of a robot (SRDF) keep 0;
-- an object never collides with what it rests on; it keeps `margin` from obstacles while
-  held, but only 0 from bodies that serve as supports (it must come down onto them); a held
+- an object never collides with what it rests on; it keeps `margin` from obstacles, held or
+  resting, but only 0 from bodies that serve as supports (it must come down onto them). (A
+  resting object used to keep only 0: the keyframe program put a box flush against a shelf's
+  lip, which the path's straight set-down, at `margin` from the lip, then could not reach.) A held
   object keeps `margin` from other objects too, but only 0 on the step that lifts it off
   after its grasp and on the step that sets it down before its release (`settling`); on the
   lift the bound ramps back up to `margin` by the step's end (`ramp`, lgp.refinement.program),
@@ -116,9 +118,8 @@ def _object_pairs(world: World, mode: Mode, margin: float, settle: set[str], lif
         for o in world.scene.obstacles:
             ref = ("obstacle", o.name)
             if ref != under:
-                held_margin = CONTACT if ref in supports else margin
-                pairs.append(Pair(("object", b), ref, held_margin if mode.is_held(b) else CONTACT,
-                                  mode.is_held(b), ref in supports))
+                kept = CONTACT if ref in supports else margin  # held or resting alike
+                pairs.append(Pair(("object", b), ref, kept, mode.is_held(b), ref in supports))
         for c in objects[i + 1:]:
             if _rests_on(world, mode, b, c) or _rests_on(world, mode, c, b):
                 continue

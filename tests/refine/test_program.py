@@ -265,15 +265,16 @@ def test_mode_pairs_of_the_lab(lab) -> None:  # type: ignore[no-untyped-def]
     w = p.world
     excl = [hand_free(switches, modes, j) for j in range(3)]
     robot = {(LINK, DISC): (0.02, True), (LINK, TABLE): (0.02, True), (LINK, SHELF): (0.02, True)}
-    # resting on the table (a region on the table's top, found under it: that pair is left out)
-    resting = {(BOX, DISC): (CONTACT, False), (BOX, SHELF): (CONTACT, False)}
+    # resting on the table (a region on the table's top, found under it: that pair is left out);
+    # the margin from the disc, which is no support (as while held: a straight set-down keeps it)
+    resting = {(BOX, DISC): (0.02, False), (BOX, SHELF): (CONTACT, False)}
     assert _pairs(w, modes[0], excl[0]) == robot | resting
     # held: the box keeps the margin from the disc, which is no support, and the contact bound
     # from the supports
     assert _pairs(w, modes[1], excl[1]) == robot | {(BOX, DISC): (0.02, True), (BOX, TABLE): (CONTACT, True),
                                                     (BOX, SHELF): (CONTACT, True)}
     # resting on the shelf
-    on_shelf = {(BOX, DISC): (CONTACT, False), (BOX, TABLE): (CONTACT, False)}
+    on_shelf = {(BOX, DISC): (0.02, False), (BOX, TABLE): (CONTACT, False)}
     assert _pairs(w, modes[2], excl[2]) == robot | on_shelf
     # not free, the hand keeps the margin from the box
     assert _pairs(w, modes[0], set())[(LINK, BOX)] == (0.02, True)
