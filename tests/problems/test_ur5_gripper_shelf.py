@@ -5,9 +5,11 @@ table onto a shelf board 20 cm above it, behind a 3 cm lip along the board's fro
 The scene is checked against that description (so an edit that drops the lip or moves the shelf
 out of reach fails here), its start is accepted, and the search is asked to solve and certify it
 at seed 0. When it was written it solved on 1 of seeds 0-9 (seed 9, by a 4-action skeleton): at
-seed 0 the keyframe program stops at its iteration limit with the placed box's corner 8 mm into
-the lip (the start pose holds the tool right above the lip), so that test is a strict xfail: it
-fails as soon as the solve succeeds, and the mark is then to be removed.
+seed 0 the keyframe program stopped at its iteration limit with the placed box's corner 8 mm into
+the lip (the start pose holds the tool right above the lip). Since resting objects keep the
+margin from obstacles that are no support it solves on none: the keyframe program cycles at the
+lip's face, and where the keyframes solve the path does not (README, "Measured"). So that test
+is a strict xfail: it fails as soon as the solve succeeds, and the mark is then to be removed.
 """
 
 from __future__ import annotations
@@ -58,8 +60,8 @@ def test_start_is_accepted(loaded) -> None:  # type: ignore[no-untyped-def]
 
 
 @pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="seed 0: keyframes infeasible at place(ur5,b1,shelf): the placed box's "
-                          "corner stays 8 mm into the lip (IPOPT's iteration limit); 1/10 seeds solve")
+                   reason="0/10 seeds: the keyframe program cycles at the lip's face (two iterates 0.14 rad "
+                          "apart: facing box faces), and where the keyframes solve the path does not")
 def test_search_solves_and_certifies_at_seed_0(loaded) -> None:  # type: ignore[no-untyped-def]
     from outside.recheck import recheck
 
