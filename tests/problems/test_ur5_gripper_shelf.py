@@ -6,9 +6,9 @@ The scene is checked against that description (so an edit that drops the lip or 
 out of reach fails here), its start is accepted, and the search is asked to solve and certify it
 at seed 0. When it was written it solved on 1 of seeds 0-9 (seed 9, by a 4-action skeleton): at
 seed 0 the keyframe program stopped at its iteration limit with the placed box's corner 8 mm into
-the lip (the start pose holds the tool right above the lip). Since resting objects keep the
-margin from obstacles that are no support it solves on none: the keyframe program cycles at the
-lip's face, and where the keyframes solve the path does not (README, "Measured"). So that test
+the lip (the start pose holds the tool right above the lip). At stop 9 it solves on none of
+seeds 0-9: the keyframe program cycles at the lip's face, and where the keyframes solve the path
+does not (README, "Measured"). So that test
 is a strict xfail: it fails as soon as the solve succeeds, and the mark is then to be removed.
 """
 
