@@ -425,7 +425,7 @@ def _path(problem: Problem, sol: Solution, layout: Layout, x0: np.ndarray, optio
         if rows.segments is None:
             hessian = path_hessian(options.path_hessian, layout.points * nq)
             prog, path = solve_stage(problem.world, layout, modes, switches, x0, options, hessian, deadline,
-                                     rows.named, options.path_window, rows.approach)
+                                     rows.named, options.path_window, rows.approach, recover=True)
         else:
             hessian = path_hessian(options.path_hessian, (layout.steps - 1) * nq)
             prog, path, failed = solve_segments(problem.world, layout, modes, switches, x0, options, hessian,

@@ -82,7 +82,7 @@ def solve_segments(world: World, layout: Layout, modes: list[Mode], switches: li
         if not parts[j].free.any():
             continue
         prog, res = solve_stage(world, layout, modes, switches, x, options, hessian, deadline, no_rows(),
-                                window, approach[j], initial, parts[j])
+                                window, approach[j], initial, parts[j], recover=True)
         iterations += res.iterations
         worst = max(worst, (res.violation, res.worst))
         x = res.x

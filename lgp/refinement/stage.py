@@ -25,6 +25,11 @@ from lgp.resources import GB, Limits, check
 UNCONVERGED = ("Maximum_Iterations_Exceeded", "Restoration_Failed")
 #: rounds of adding violated rows left out
 ROUNDS = 3
+#: the violation [m or rad] within which an unconverged path run is solved once more from where
+#: it stopped (measured: ur5_gripper_shelf with a cylinder for the box stopped at its iteration
+#: limit 0.5 mm from feasible on every seed; once more, with the rows near it, 5 of seeds 0-5
+#: were certified)
+RECOVER_VIOLATION = 1e-2
 
 
 @dataclass(frozen=True)
@@ -45,13 +50,15 @@ def solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list[
                 x0: np.ndarray, options: RefineOptions, hessian: str,
                 deadline: float | None, named: NamedRows | None, window: float,
                 approach: NamedRows | None = None, initial: Candidates | None = None,
-                part: Part | None = None) -> tuple[Program, NlpResult]:
+                part: Part | None = None, recover: bool = False) -> tuple[Program, NlpResult]:
     """Solve with the distance rows within `window` [m] of their margin at the warm start; if
     a row left out ends up violated, add the rows near the solution and solve again from it
     (at most ROUNDS rounds). A solution IPOPT stopped short of convergence (UNCONVERGED) that
     violates no row left out is solved once more from itself, so that it converges; if that
     polish fails, the solution it started from stands. IPOPT stops at the deadline.
-    `initial`: the candidates if already built; `part`: only that part is solved."""
+    `initial`: the candidates if already built; `part`: only that part is solved. `recover`: a
+    run that stops unconverged within RECOVER_VIOLATION of feasible is solved once more from
+    where it stopped, with the rows near it added."""
     initial = initial if initial is not None else candidates(world, layout, modes, switches, window)
     named = named if named is not None else skeleton_rows(world, modes, switches)
     allowed = part.rows if part is not None else np.ones(initial.margins.size, dtype=bool)
@@ -73,7 +80,11 @@ def solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list[
         if polished is not None and not res.success:
             return polished  # the polish lost feasibility: keep what it started from (all rows checked)
         if not res.success:
-            break
+            if not (recover and _recoverable(res) and prog.active is not None and polished is None):
+                break
+            recover = False
+            active, x0 = prog.active | (_near(prog, res.x, window) & allowed), res.x
+            continue
         missed = _missed(prog, res.x, allowed, window)
         if missed is not None:
             active, x0 = prog.active | (missed & allowed), res.x
@@ -85,6 +96,19 @@ def solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list[
     return prog, res
 
 
+def _recoverable(res: NlpResult) -> bool:
+    return res.status in UNCONVERGED and res.violation < RECOVER_VIOLATION
+
+
+def _near(prog: Program, x: np.ndarray, window: float) -> np.ndarray:
+    """The candidate rows within `window` [m] of their margin at x."""
+    cands = prog.candidates
+    if cands is None:
+        return np.zeros(0, dtype=bool)
+    out: np.ndarray = cands.distances(x) < cands.margins + window
+    return out
+
+
 def _missed(prog: Program, x: np.ndarray, allowed: np.ndarray, window: float) -> np.ndarray | None:
     """If a row the program left out (among `allowed`) is violated at x: the rows within
     `window` [m] of their margin there, to add; else None."""
@@ -94,8 +118,7 @@ def _missed(prog: Program, x: np.ndarray, allowed: np.ndarray, window: float) ->
     d = cands.distances(x)
     if not (~prog.active & allowed & (d < cands.margins - 1e-6)).any():
         return None
-    out: np.ndarray = d < cands.margins + window
-    return out
+    return _near(prog, x, window)
 
 
 def held_outside(prog: Program, x: np.ndarray, free: np.ndarray) -> Program:

@@ -266,3 +266,50 @@ def test_a_short_skeleton_is_one_program_that_may_move_its_keyframes(loaded) -> 
     traj = result.best.trajectory
     first = _bound(problem, skeleton)
     assert np.abs(traj.q[traj.keyframes] - first.q).max() > 1e-4  # the joint program shortened the path
+
+
+def test_a_run_stopped_near_feasible_is_solved_once_more_when_recovering(
+        tower: Tower, warm: np.ndarray, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A path stage that stops at IPOPT's iteration limit within RECOVER_VIOLATION of feasible
+    is solved once more from where it stopped (recover=True, as the driver asks for paths); a
+    keyframe-style stage (recover=False) gives up at once. Segment 1 of tower-3 at 6 iterations
+    (measured: 0.36 mm from feasible there)."""
+    from lgp.refinement import stage
+
+    runs: list[Any] = []
+    real = stage.solve_program
+
+    def counted(prog: Any, options: Any) -> Any:
+        res = real(prog, options)
+        runs.append(res)
+        return res
+
+    monkeypatch.setattr(stage, "solve_program", counted)
+    options = RefineOptions(nlp=NlpOptions(max_iter=6))
+    part = tower.parts[1]
+    args = (*tower.program_args(), warm, options, HESSIAN, None, no_rows(), WINDOW, tower.approaches()[1],
+            tower.cands, part)
+    _, res = solve_stage(*args)
+    assert len(runs) == 1 and not res.success and res.status == "Maximum_Iterations_Exceeded"
+    assert res.violation < stage.RECOVER_VIOLATION, res.violation  # (a precondition of this test)
+    runs.clear()
+    _, again = solve_stage(*args, recover=True)
+    # once more from where it stopped (then, if that is feasible but unconverged, its polish)
+    assert runs[0].x.tolist() == res.x.tolist() and 2 <= len(runs) <= 3
+    assert runs[1].violation < runs[0].violation and again.violation < res.violation
+    held = np.repeat(~part.free, tower.world.nq)
+    np.testing.assert_array_equal(again.x[held], warm[held])
+
+
+def test_a_run_stopped_far_from_feasible_is_not_solved_again(tower: Tower, warm: np.ndarray,
+                                                             monkeypatch: pytest.MonkeyPatch) -> None:
+    """Beyond RECOVER_VIOLATION (segment 2 at 3 iterations: 48 mm) the stage gives up."""
+    from lgp.refinement import stage
+
+    runs: list[Any] = []
+    real = stage.solve_program
+    monkeypatch.setattr(stage, "solve_program", lambda prog, options: runs.append(1) or real(prog, options))
+    options = RefineOptions(nlp=NlpOptions(max_iter=3))
+    _, res = solve_stage(*tower.program_args(), warm, options, HESSIAN, None, no_rows(), WINDOW,
+                         tower.approaches()[2], tower.cands, tower.parts[2], recover=True)
+    assert not res.success and res.violation > stage.RECOVER_VIOLATION and len(runs) == 1
