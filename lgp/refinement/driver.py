@@ -316,17 +316,22 @@ def _path_solution(problem: Problem, bound: KeyframeBound, options: RefineOption
         if repaired.status == "infeasible" and r == 0:
             # stuck where it cut through: from the warm start instead
             stage = "path_dense_from_start"
-            x_from = x.copy()
-            for j in which:  # (the segments not cut keep their solution)
-                span = slice(j * opts.steps * world.nq, ((j + 1) * opts.steps + 1) * world.nq)
-                x_from[span] = x0[span]
-            x_from = x_from if rows.segments is not None else x0
+            x_from = x0 if rows.segments is None else _restarted(x, x0, which, opts.steps, world.nq)
             repaired = _path(problem, replace(sol, stages=dict(sol.stages)), layout, x_from, options,
                              deadline, t1, stage, rows, which)
         if repaired.status not in ("solved", "uncertified"):
             break
         sol = repaired
     return sol
+
+
+def _restarted(x: np.ndarray, x0: np.ndarray, which: list[int], steps: int, nq: int) -> np.ndarray:
+    """x with segments `which` back at the warm start x0 (the other segments keep their solution)."""
+    out = x.copy()
+    for j in which:
+        span = slice(j * steps * nq, ((j + 1) * steps + 1) * nq)
+        out[span] = x0[span]
+    return out
 
 
 def homotopy_start(problem: Problem, bound: KeyframeBound, start: np.ndarray, seed: int,
