@@ -327,7 +327,7 @@ def _path_solution(problem: Problem, bound: KeyframeBound, options: RefineOption
 
 def _restarted(x: np.ndarray, x0: np.ndarray, which: list[int], steps: int, nq: int) -> np.ndarray:
     """x with segments `which` back at the warm start x0 (the other segments keep their solution)."""
-    out = x.copy()
+    out: np.ndarray = x.copy()
     for j in which:
         span = slice(j * steps * nq, ((j + 1) * steps + 1) * nq)
         out[span] = x0[span]
