@@ -25,6 +25,8 @@ def _kept(problem, budget: float) -> None:  # type: ignore[no-untyped-def]
     assert took <= 1.1 * budget + 0.05, f"{problem.name} at --budget {budget}: {took:.3f} s ({result.status})"
     if result.status == "capped":  # the state cap reached within the budget (towers of 7, 8 in 5 s)
         assert "capped at 200000 states (max_states)" in result.reason, result.reason
+    elif result.status in ("infeasible", "length-limit"):  # the tree ran out before the budget did
+        assert took < budget and "budget" not in result.reason, result.reason  # (ur5_gripper_shelf, 2 s)
     elif result.status != "solved":
         assert result.status == "budget", result.reason
         assert result.reason.startswith(f"budget of {budget:g} s spent"), result.reason
