@@ -175,6 +175,7 @@ class Narrowphase:
         geoms_a: Sequence[coal.CollisionGeometry],
         geoms_b: Sequence[coal.CollisionGeometry],
         cap: float | None,
+        facing: Sequence[bool] | None = None,
     ) -> None:
         self.geoms = (list(geoms_a), list(geoms_b))  # keep the geometries alive for coal
         self.cap = cap
@@ -184,6 +185,12 @@ class Narrowphase:
                 shared[(id(a), id(b))] = coal.ComputeDistance(a, b)
         self.solvers = [shared[(id(a), id(b))] for a, b in zip(*self.geoms)]
         self.requests = _shared_chains(*self.geoms)
+        #: per pair, both boxes' half sides (2, 3) if the pair's facing faces are smoothed (both
+        #: boxes, and `facing` asks for it: facing_faces), else None
+        facing = facing if facing is not None else [False] * len(self.solvers)
+        self.boxes = [np.array([a.halfSide, b.halfSide], dtype=float)
+                      if f and isinstance(a, coal.Box) and isinstance(b, coal.Box) else None
+                      for a, b, f in zip(*self.geoms, facing)]
         self.bounds = (self._bounding_spheres(self.geoms[0]), self._bounding_spheres(self.geoms[1]))
         self.result = coal.DistanceResult()
         self.transforms = (coal.Transform3s(), coal.Transform3s())
@@ -258,7 +265,88 @@ class Narrowphase:
             distances.append(_coal_distance(solvers[k], t1, t2, requests[k], res, k))
             # the getters return copies, but ``res.normal`` is a live view into res: copy it
             witness.append((res.getNearestPoint1(), res.getNearestPoint2(), res.normal.copy()))
-        return np.array(distances), np.array(witness).reshape(len(pairs), 9)
+        d, w = np.array(distances), np.array(witness).reshape(len(pairs), 9)
+        boxes = [i for i, k in enumerate(pairs) if self.boxes[k] is not None]
+        if boxes:
+            ks = [pairs[i] for i in boxes]
+            half = np.array([self.boxes[k] for k in ks])  # (B, 2, 3)
+            d[boxes], w[boxes] = facing_faces((ra[ks], ta[ks], half[:, 0]), (rb[ks], tb[ks], half[:, 1]),
+                                              d[boxes], w[boxes])
+        return d, w
+
+
+#: how far [rad] two box faces may be from facing each other squarely and still count as facing
+FACING = 0.1
+#: the soft minimum's temperature [m] over the gaps at the corners of two facing faces' overlap
+FACING_TAU = 3e-4
+
+def facing_faces(a: Boxes, b: Boxes, d: np.ndarray, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Distances (B,) and witness rows [w_a, w_b, n] (B, 9) of B box pairs (rotations (B, 3, 3),
+    centres (B, 3), half sides (B, 3) per side); where a pair's nearest faces face each other
+    (within FACING) and overlap across the normal, the distance is the soft minimum of the gaps
+    at the corners of the smaller face clamped into the larger, and the witnesses are those
+    corners weighted as the soft minimum weighs them. Facing faces are nearest over a patch, and
+    as a box turns the nearest corner jumps to the other side of it: the exact distance has a
+    kink there, where IPOPT cycled (two iterates 0.14 rad apart for 300 iterations, a box set
+    down against a shelf's lip). The soft minimum is smooth, equals the exact distance when the
+    faces are parallel and exceeds it by at most FACING_TAU·log 4."""
+    n = w[:, 6:9]
+    small_b = _face_area(b, -n) <= _face_area(a, n)
+    flip = ~small_b[:, None]
+    big = tuple(np.where(flip[..., None] if x.ndim == 3 else flip, y, x) for x, y in zip(a, b))
+    small = tuple(np.where(flip[..., None] if x.ndim == 3 else flip, x, y) for x, y in zip(a, b))
+    gap, w_big, w_small, n_big, valid = _facing(big, small, np.where(flip, -n, n))  # type: ignore[arg-type]
+    out_d, out_w = d.copy(), w.copy()
+    out_d[valid] = gap[valid]
+    w_a, w_b = np.where(flip, w_small, w_big), np.where(flip, w_big, w_small)
+    out_w[valid] = np.hstack([w_a, w_b, np.where(flip, -n_big, n_big)])[valid]
+    return out_d, out_w
+
+
+Boxes = tuple[np.ndarray, np.ndarray, np.ndarray]  # rotations (B, 3, 3), centres (B, 3), half sides (B, 3)
+_OTHERS = np.array([[1, 2], [0, 2], [0, 1]])  # the other two axes of each box axis
+_CORNERS = np.array([[-1.0, -1.0], [-1.0, 1.0], [1.0, -1.0], [1.0, 1.0]])
+
+
+def _face_area(box: Boxes, toward: np.ndarray) -> np.ndarray:
+    """The area (B,) of each box's face whose normal is nearest to ±`toward` (B, 3)."""
+    r, _, h = box
+    i = np.argmax(np.abs(np.einsum("mji,mj->mi", r, toward)), axis=1)
+    area: np.ndarray = np.prod(h, axis=1) / h[np.arange(len(h)), i]
+    return area
+
+
+def _facing(big: Boxes, small: Boxes, n: np.ndarray) -> tuple[np.ndarray, ...]:
+    """Soft-minimum gaps (B,), witnesses on the big and the small face (B, 3), the big face's
+    normal toward the small box (B, 3), and which pairs face each other and overlap (B,)."""
+    (r_a, p_a, h_a), (r_b, p_b, h_b) = big, small
+    rows = np.arange(len(n))
+    dot_a, dot_b = np.einsum("mji,mj->mi", r_a, n), np.einsum("mji,mj->mi", r_b, n)
+    ia, ib = np.argmax(np.abs(dot_a), axis=1), np.argmax(np.abs(dot_b), axis=1)
+    cos = np.cos(FACING)
+    facing = (np.abs(dot_a[rows, ia]) >= cos) & (np.abs(dot_b[rows, ib]) >= cos)
+    n_a = np.sign(dot_a[rows, ia])[:, None] * r_a[rows, :, ia]
+    n_b = -np.sign(dot_b[rows, ib])[:, None] * r_b[rows, :, ib]
+    f_a = p_a + h_a[rows, ia][:, None] * n_a
+    f_b = p_b + h_b[rows, ib][:, None] * n_b
+    ja, jb = _OTHERS[ia], _OTHERS[ib]  # (B, 2)
+    u_a = np.take_along_axis(r_a, ja[:, None, :], axis=2)  # (B, 3, 2): the big face's axes
+    u_b = np.take_along_axis(r_b, jb[:, None, :], axis=2)
+    h2_a, h2_b = np.take_along_axis(h_a, ja, axis=1), np.take_along_axis(h_b, jb, axis=1)
+    corners = f_b[:, None, :] + np.einsum("kc,mc,mic->mki", _CORNERS, h2_b, u_b)  # (B, 4, 3)
+    inplane = np.einsum("mki,mic->mkc", corners - f_a[:, None, :], u_a)  # (B, 4, 2)
+    overlap = ~((inplane.max(axis=1) < -h2_a).any(axis=1) | (inplane.min(axis=1) > h2_a).any(axis=1))
+    clamped = np.clip(inplane, -h2_a[:, None, :], h2_a[:, None, :])
+    on_a = f_a[:, None, :] + np.einsum("mkc,mic->mki", clamped, u_a)  # (B, 4, 3)
+    across = np.einsum("mi,mi->m", n_b, n_a)
+    gaps = np.einsum("mki,mi->mk", f_b[:, None, :] - on_a, n_b) / np.where(across == 0, -1.0, across)[:, None]
+    low = gaps.min(axis=1)
+    weights = np.exp(-(gaps - low[:, None]) / FACING_TAU)
+    gap = low - FACING_TAU * np.log(weights.mean(axis=1))
+    sigma = weights / weights.sum(axis=1, keepdims=True)
+    w_a = np.einsum("mk,mki->mi", sigma, on_a)
+    w_b = w_a + np.einsum("mk,mk->m", sigma, gaps)[:, None] * n_a
+    return gap, w_a, w_b, n_a, facing & overlap
 
 
 def _block_sparsity(m: int) -> ca.Sparsity:

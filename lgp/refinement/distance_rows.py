@@ -158,14 +158,16 @@ class _Side:
 class DistanceRows:
     """Signed distances [m] of M body pairs at their check points, as functions of x, with
     the Jacobian (sparse, `jacobian_sparsity`) and the frozen-witness curvature (upper
-    triangle, `curvature_sparsity`). `cap` as in lgp.geometry.distance.PairDistances."""
+    triangle, `curvature_sparsity`). `cap` as in lgp.geometry.distance.PairDistances; `facing[m]`:
+    pair m's facing box faces are smoothed (lgp.geometry.distance.facing_faces)."""
 
     def __init__(self, world: World, layout: Layout, sides: tuple[list[Placement], list[Placement]],
-                 geoms: tuple[list[Any], list[Any]], offsets: Offsets, cap: float | None) -> None:
+                 geoms: tuple[list[Any], list[Any]], offsets: Offsets, cap: float | None,
+                 facing: list[bool] | None = None) -> None:
         self.world, self.layout, self.offsets = world, layout, offsets
         self.size = len(sides[0])
         self.nx = layout.points * world.nq
-        self.narrowphase = Narrowphase(geoms[0], geoms[1], cap)
+        self.narrowphase = Narrowphase(geoms[0], geoms[1], cap, facing)
         checks = layout.check_points()
         self.used: dict[str, dict[int, int]] = {}
         for r in world.robots:

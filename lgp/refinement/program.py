@@ -212,7 +212,21 @@ class Candidates:
         """The distance rows of candidates idx."""
         sides = tuple([side[i] for i in idx] for side in self.placements)
         geoms = tuple([side[i] for i in idx] for side in self.geoms)
-        return DistanceRows(self.world, self.layout, sides, geoms, self.offsets, cap)  # type: ignore[arg-type]
+        facing = [self._facing(self.keys[i]) for i in idx]
+        return DistanceRows(self.world, self.layout, sides, geoms, self.offsets, cap,  # type: ignore[arg-type]
+                            facing)
+
+    def _facing(self, key: tuple) -> bool:
+        """An object or a robot's link against an obstacle that is no support (a wall, a lip):
+        where two boxes' faces face each other there, the distance is smoothed
+        (lgp.geometry.distance.facing_faces; measured: elsewhere, against supports and between
+        objects, it only slowed the solves, panda_side_grasp 0.50 -> 1.39 s)."""
+        a, b = key[0], key[1]
+        if "obstacle" not in (a[0], b[0]) or a[0] == b[0]:
+            return False
+        obstacle = a if a[0] == "obstacle" else b
+        supports = {self.world.body_of_support(s.name) for s in self.world.scene.supports}
+        return obstacle not in supports
 
     def distances(self, x: np.ndarray) -> np.ndarray:
         """Every candidate's distance [m] at x (capped beyond the largest margin + window + 5 mm)."""
