@@ -266,7 +266,7 @@ class Narrowphase:
             # the getters return copies, but ``res.normal`` is a live view into res: copy it
             witness.append((res.getNearestPoint1(), res.getNearestPoint2(), res.normal.copy()))
         d, w = np.array(distances), np.array(witness).reshape(len(pairs), 9)
-        boxes = [i for i, k in enumerate(pairs) if self.boxes[k] is not None]
+        boxes = [i for i, k in enumerate(pairs) if self.boxes[k] is not None and d[i] < FACING_NEAR]
         if boxes:
             ks = [pairs[i] for i in boxes]
             half = np.array([self.boxes[k] for k in ks])  # (B, 2, 3)
@@ -277,6 +277,9 @@ class Narrowphase:
 
 #: how far [rad] two box faces may be from facing each other squarely and still count as facing
 FACING = 0.1
+#: facing faces farther apart than this [m] keep coal's distance: only near its bound does a
+#: row's kink matter (measured: smoothing every box pair against a wall cost panda_wall ~15 %)
+FACING_NEAR = 0.05
 #: the soft minimum's temperature [m] over the gaps at the corners of two facing faces' overlap
 FACING_TAU = 3e-4
 
