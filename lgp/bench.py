@@ -75,19 +75,17 @@ def hand_path_length(world: World, traj: Trajectory | None) -> float:
     """Length [m] of the path of every robot's gripper frame along a trajectory (straight
     between its path points, as the trajectory moves), summed over the robots."""
     import numpy as np
-    import pinocchio as pin
+
+    from lgp.verify.poser import Poser
 
     if traj is None:
         return float("nan")
-    total = 0.0
-    for name, robot in world.robots.items():
-        data = robot.model.createData()
-        points = []
-        for q in traj.q[:, world.q_slices[name]]:
-            pin.framesForwardKinematics(robot.model, data, q)
-            points.append(np.array(data.oMf[robot.gripper_frame].translation))
-        total += float(np.linalg.norm(np.diff(np.array(points), axis=0), axis=1).sum())
-    return total
+    poser, points = Poser(world), []
+    for q in traj.q:
+        poser.update(q)
+        points.append([poser.gripper(r)[:3, 3] for r in world.robots])
+    steps = np.diff(np.array(points), axis=0)  # (points - 1, robots, 3)
+    return float(np.linalg.norm(steps, axis=2).sum())
 
 
 def run_bench(problems: list[str], repeat: int, seed: int, top_k: int = 1, budget: float = 60.0,

@@ -8,6 +8,7 @@ one are flat regions with no collision shape.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -59,6 +60,12 @@ class World:
 
     def hand(self, robot: str) -> set[BodyRef]:
         return {("link", robot, i) for i in self.robots[robot].gripper_geoms}
+
+    @cached_property
+    def support_bodies(self) -> frozenset[BodyRef]:
+        """The collision bodies that carry a support (its body, or the obstacle under a region)."""
+        bodies = (self.body_of_support(s.name) for s in self.scene.supports)
+        return frozenset(b for b in bodies if b is not None)
 
     def body_of_support(self, support: str | None) -> BodyRef | None:
         """The collision body a support is part of: its declared body, the obstacle whose top

@@ -110,7 +110,7 @@ def _robot_pairs(
 
 
 def _object_pairs(world: World, mode: Mode, margin: float, settle: set[str], lift: set[str]) -> list[Pair]:
-    supports = {world.body_of_support(s.name) for s in world.scene.supports} - {None}
+    supports = world.support_bodies
     objects = [b.name for b in world.scene.objects]
     pairs: list[Pair] = []
     for i, b in enumerate(objects):

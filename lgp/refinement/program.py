@@ -225,8 +225,7 @@ class Candidates:
         if "obstacle" not in (a[0], b[0]) or a[0] == b[0]:
             return False
         obstacle = a if a[0] == "obstacle" else b
-        supports = {self.world.body_of_support(s.name) for s in self.world.scene.supports}
-        return obstacle not in supports
+        return obstacle not in self.world.support_bodies
 
     def distances(self, x: np.ndarray) -> np.ndarray:
         """Every candidate's distance [m] at x (capped beyond the largest margin + window + 5 mm)."""

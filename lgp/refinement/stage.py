@@ -100,12 +100,13 @@ def _recoverable(res: NlpResult) -> bool:
     return res.status in UNCONVERGED and res.violation < RECOVER_VIOLATION
 
 
-def _near(prog: Program, x: np.ndarray, window: float) -> np.ndarray:
-    """The candidate rows within `window` [m] of their margin at x."""
+def _near(prog: Program, x: np.ndarray, window: float, d: np.ndarray | None = None) -> np.ndarray:
+    """The candidate rows within `window` [m] of their margin at x (`d`: their distances there,
+    if already evaluated)."""
     cands = prog.candidates
     if cands is None:
         return np.zeros(0, dtype=bool)
-    out: np.ndarray = cands.distances(x) < cands.margins + window
+    out: np.ndarray = (cands.distances(x) if d is None else d) < cands.margins + window
     return out
 
 
@@ -118,7 +119,7 @@ def _missed(prog: Program, x: np.ndarray, allowed: np.ndarray, window: float) ->
     d = cands.distances(x)
     if not (~prog.active & allowed & (d < cands.margins - 1e-6)).any():
         return None
-    return _near(prog, x, window)
+    return _near(prog, x, window, d)
 
 
 def held_outside(prog: Program, x: np.ndarray, free: np.ndarray) -> Program:
