@@ -31,7 +31,7 @@ from lgp.refinement.program import (
     skeleton_rows,
 )
 from lgp.refinement.segments import segment_approaches, segmented, solve_segments
-from lgp.refinement.stage import limits_of, solve_stage
+from lgp.refinement.stage import FALLBACK_HESSIAN, limits_of, solve_stage
 from lgp.resources import LimitHit, active, check, checkpoint
 from lgp.verify.certificate import Certificate, certify
 
@@ -198,7 +198,8 @@ def keyframe_bound(problem: Problem, skeleton: Skeleton, options: RefineOptions,
                    attempts: range | None = None) -> KeyframeBound:
     """Solve the keyframe program, warm-started from q0 (T+1, nq) or the start pose. IPOPT's
     "infeasible" is a local verdict: a program that fails is solved again from larger noise
-    (RETRY_NOISE; `options.keyframe_attempts` in all) before it counts as infeasible. Attempts
+    (RETRY_NOISE) with the limited-memory Hessian (lgp.refinement.stage.FALLBACK_HESSIAN;
+    `options.keyframe_attempts` in all) before it counts as infeasible. Attempts
     numbered from `options.keyframe_attempts` on (`attempts`) start from random configurations
     in the joint box instead (`_restart`): other basins, for when a path fails."""
     t0 = time.perf_counter()
@@ -216,9 +217,11 @@ def keyframe_bound(problem: Problem, skeleton: Skeleton, options: RefineOptions,
         rng = skeleton_rng(skeleton, options.seed, attempt)
         x0 = _restart(world, q0.ravel(), rng) if attempt >= options.keyframe_attempts else \
             _perturbed(world, q0.ravel(), rng, RETRY_NOISE if attempt else WARM_NOISE)
+        retry = 0 < attempt < options.keyframe_attempts
         try:
-            prog, res = solve_stage(world, layout, modes, switches, x0, options, options.keyframe_hessian,
-                                     deadline, named, ACTIVE_WINDOW)
+            prog, res = solve_stage(world, layout, modes, switches, x0, options,
+                                    FALLBACK_HESSIAN if retry else options.keyframe_hessian, deadline, named,
+                                    ACTIVE_WINDOW)
         except LimitHit as hit:
             if best is None:
                 return KeyframeBound(skeleton, stopped(hit, x0), q0, time.perf_counter() - t0, named=named)

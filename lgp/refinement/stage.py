@@ -25,11 +25,18 @@ from lgp.resources import GB, Limits, check
 UNCONVERGED = ("Maximum_Iterations_Exceeded", "Restoration_Failed")
 #: rounds of adding violated rows left out
 ROUNDS = 3
-#: the violation [m or rad] within which an unconverged path run is solved once more from where
-#: it stopped (measured: ur5_gripper_shelf with a cylinder for the box stopped at its iteration
-#: limit 0.5 mm from feasible on every seed; once more, with the rows near it, 5 of seeds 0-5
-#: were certified)
-RECOVER_VIOLATION = 1e-2
+#: the Hessian a path run that stopped unconverged and infeasible is solved once more with, from
+#: where it stopped (`solve_stage(recover=True)`), and a failed keyframe program's retry
+#: (lgp.refinement.driver.keyframe_bound). The exact-pose Hessians (lgp.refinement.nlp) take each distance
+#: as linear in its bodies' poses; where the nearest points jump between corners of facing faces
+#: (a box set down behind a lip) IPOPT's full steps cycle between two iterates 0.14 rad apart to
+#: the iteration limit. L-BFGS learns the curvature from the iterates instead. Measured:
+#: ur5_gripper_shelf's path, seeds 1, 2, 4, 5, stopped 0.5-4 cm from feasible at 300 iterations;
+#: once more with limited-memory from there, all four were feasible in 46-190 iterations (from
+#: the warm start instead: three); its keyframe program, seeds 0-3, cycled likewise to 300
+#: iterations, and with limited-memory was feasible in 11. As the default Hessian it costs
+#: 1.3-2.5x on the other bundled problems (3 seeds each), so it is the fallback only.
+FALLBACK_HESSIAN = "limited-memory"
 
 
 @dataclass(frozen=True)
@@ -57,8 +64,9 @@ def solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list[
     violates no row left out is solved once more from itself, so that it converges; if that
     polish fails, the solution it started from stands. IPOPT stops at the deadline.
     `initial`: the candidates if already built; `part`: only that part is solved. `recover`: a
-    run that stops unconverged within RECOVER_VIOLATION of feasible is solved once more from
-    where it stopped, with the rows near it added."""
+    run that stops unconverged (UNCONVERGED) short of feasible is solved once more from where it
+    stopped, with the rows near it added and IPOPT's limited-memory Hessian (FALLBACK_HESSIAN),
+    which the rest of the stage keeps."""
     initial = initial if initial is not None else candidates(world, layout, modes, switches, window)
     named = named if named is not None else skeleton_rows(world, modes, switches)
     allowed = part.rows if part is not None else np.ones(initial.margins.size, dtype=bool)
@@ -80,24 +88,20 @@ def solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list[
         if polished is not None and not res.success:
             return polished  # the polish lost feasibility: keep what it started from (all rows checked)
         if not res.success:
-            if not (recover and _recoverable(res) and prog.active is not None and polished is None):
+            if not (recover and res.status in UNCONVERGED and polished is None):
                 break
-            recover = False
-            active, x0 = prog.active | (_near(prog, res.x, window) & allowed), res.x
+            recover, hessian = False, FALLBACK_HESSIAN
+            active, x0 = active | (_near(prog, res.x, window) & allowed), res.x
             continue
         missed = _missed(prog, res.x, allowed, window)
         if missed is not None:
             active, x0 = prog.active | (missed & allowed), res.x
             continue
         if res.status in UNCONVERGED and polished is None:
-            polished, x0 = (prog, res), res.x  # short of convergence: once more from where it stopped
+            polished, x0, hessian = (prog, res), res.x, FALLBACK_HESSIAN  # short of convergence: once more
             continue
         break
     return prog, res
-
-
-def _recoverable(res: NlpResult) -> bool:
-    return res.status in UNCONVERGED and res.violation < RECOVER_VIOLATION
 
 
 def _near(prog: Program, x: np.ndarray, window: float, d: np.ndarray | None = None) -> np.ndarray:

@@ -3,13 +3,12 @@ would: the UR5 with example-robot-data's gripper (`model: ur5_gripper`) puts a 5
 table onto a shelf board 20 cm above it, behind a 3 cm lip along the board's front edge.
 
 The scene is checked against that description (so an edit that drops the lip or moves the shelf
-out of reach fails here), its start is accepted, and the search is asked to solve and certify it
-at seed 0. When it was written it solved on 1 of seeds 0-9 (seed 9, by a 4-action skeleton): at
-seed 0 the keyframe program stopped at its iteration limit with the placed box's corner 8 mm into
-the lip (the start pose holds the tool right above the lip). At stop 9 it solves on none of
-seeds 0-9: the keyframe program cycles at the lip's face, and where the keyframes solve the path
-does not (README, "Measured"). So that test
-is a strict xfail: it fails as soon as the solve succeeds, and the mark is then to be removed.
+out of reach fails here), its start is accepted, and the search solves and certifies it at
+seed 0, and the result passes the outside re-check. When it was written it solved on 1 of seeds
+0-9; at stop 9 on 3: the keyframe program cycled at the lip's face (two iterates 0.14 rad apart),
+and the path stopped 0.5-4 cm from feasible at its iteration limit. With IPOPT's limited-memory
+Hessian as the fallback of a stalled run (lgp.refinement.stage.FALLBACK_HESSIAN) it solves on
+10 of seeds 0-9 (stop 10). The search at seed 0 is a slow test (about 7 s).
 """
 
 from __future__ import annotations
@@ -59,9 +58,7 @@ def test_start_is_accepted(loaded) -> None:  # type: ignore[no-untyped-def]
     lgp.solver.check_start(loaded(NAME))
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="0/10 seeds: the keyframe program cycles at the lip's face (two iterates 0.14 rad "
-                          "apart: facing box faces), and where the keyframes solve the path does not")
+@pytest.mark.slow
 def test_search_solves_and_certifies_at_seed_0(loaded) -> None:  # type: ignore[no-untyped-def]
     from outside.recheck import recheck
 

@@ -33,3 +33,28 @@ def test_a_restart_finds_other_feasible_keyframes() -> None:
     assert np.abs(again.q - first.q).max() > 1e-3  # another basin
     assert np.allclose(again.q, same.q)  # deterministic
     assert skeleton_rng(skeleton, 0, 2).integers(1 << 30) == skeleton_rng(skeleton, 0, 2).integers(1 << 30)
+
+
+def test_a_failed_keyframe_program_is_retried_with_the_fallback_hessian(monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    """The retry of a keyframe program IPOPT gave up on (here: at its 2-iteration limit) solves
+    with the limited-memory Hessian, the first attempt with the configured one; a first attempt
+    that succeeds is not retried."""
+    from lgp.refinement import driver
+    from lgp.refinement.nlp import NlpOptions
+    from lgp.refinement.stage import FALLBACK_HESSIAN
+
+    problem = lgp.load(f"{MODELS}/panda_pick_place")
+    skeleton = lgp.read_skeleton("skeletons/panda_pick_place.yaml", problem)
+    hessians: list[str] = []
+    real = driver.solve_stage
+
+    def recorded(world, layout, modes, switches, x0, options, hessian, *rest, **kw):  # type: ignore[no-untyped-def]
+        hessians.append(hessian)
+        return real(world, layout, modes, switches, x0, options, hessian, *rest, **kw)
+
+    monkeypatch.setattr(driver, "solve_stage", recorded)
+    opts = RefineOptions(nlp=NlpOptions(max_iter=2))
+    bound = keyframe_bound(problem, skeleton, opts)
+    assert not bound.feasible and hessians == [opts.keyframe_hessian, FALLBACK_HESSIAN]
+    hessians.clear()
+    assert keyframe_bound(problem, skeleton, RefineOptions()).feasible and hessians == [opts.keyframe_hessian]

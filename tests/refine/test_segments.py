@@ -268,48 +268,65 @@ def test_a_short_skeleton_is_one_program_that_may_move_its_keyframes(loaded) -> 
     assert np.abs(traj.q[traj.keyframes] - first.q).max() > 1e-4  # the joint program shortened the path
 
 
-def test_a_run_stopped_near_feasible_is_solved_once_more_when_recovering(
-        tower: Tower, warm: np.ndarray, monkeypatch: pytest.MonkeyPatch) -> None:
-    """A path stage that stops at IPOPT's iteration limit within RECOVER_VIOLATION of feasible
-    is solved once more from where it stopped (recover=True, as the driver asks for paths); a
-    keyframe-style stage (recover=False) gives up at once. Segment 1 of tower-3 at 6 iterations
-    (measured: 0.36 mm from feasible there)."""
+def _counted_runs(monkeypatch: pytest.MonkeyPatch) -> list[tuple[Any, Any]]:
+    """Every (result, NlpOptions) of solve_program from now on."""
     from lgp.refinement import stage
 
-    runs: list[Any] = []
+    runs: list[tuple[Any, Any]] = []
     real = stage.solve_program
 
     def counted(prog: Any, options: Any) -> Any:
         res = real(prog, options)
-        runs.append(res)
+        runs.append((res, options))
         return res
 
     monkeypatch.setattr(stage, "solve_program", counted)
+    return runs
+
+
+def test_a_run_stopped_unconverged_is_solved_once_more_with_the_fallback_hessian_when_recovering(
+        tower: Tower, warm: np.ndarray, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A path stage that stops at IPOPT's iteration limit short of feasible is solved once more
+    from where it stopped, with the limited-memory Hessian (recover=True, as the driver asks for
+    paths); a keyframe-style stage (recover=False) gives up at once. Segment 1 of tower-3 at 6
+    iterations (measured: 0.36 mm from feasible there); segment 2 at 3 (48 mm from feasible)."""
+    from lgp.refinement import stage
+
+    runs = _counted_runs(monkeypatch)
     options = RefineOptions(nlp=NlpOptions(max_iter=6))
     part = tower.parts[1]
     args = (*tower.program_args(), warm, options, HESSIAN, None, no_rows(), WINDOW, tower.approaches()[1],
             tower.cands, part)
     _, res = solve_stage(*args)
     assert len(runs) == 1 and not res.success and res.status == "Maximum_Iterations_Exceeded"
-    assert res.violation < stage.RECOVER_VIOLATION, res.violation  # (a precondition of this test)
     runs.clear()
     _, again = solve_stage(*args, recover=True)
     # once more from where it stopped (then, if that is feasible but unconverged, its polish)
-    assert runs[0].x.tolist() == res.x.tolist() and 2 <= len(runs) <= 3
-    assert runs[1].violation < runs[0].violation and again.violation < res.violation
+    assert runs[0][0].x.tolist() == res.x.tolist() and 2 <= len(runs) <= 3
+    assert runs[0][1].hessian == HESSIAN and all(o.hessian == stage.FALLBACK_HESSIAN for _, o in runs[1:])
+    assert runs[1][0].violation < runs[0][0].violation and again.violation < res.violation
     held = np.repeat(~part.free, tower.world.nq)
     np.testing.assert_array_equal(again.x[held], warm[held])
+    runs.clear()
+    far = RefineOptions(nlp=NlpOptions(max_iter=3))
+    _, res = solve_stage(*tower.program_args(), warm, far, HESSIAN, None, no_rows(), WINDOW,
+                         tower.approaches()[2], tower.cands, tower.parts[2], recover=True)
+    assert runs[0][0].violation > 0.01 and len(runs) >= 2 and runs[1][1].hessian == stage.FALLBACK_HESSIAN
 
 
-def test_a_run_stopped_far_from_feasible_is_not_solved_again(tower: Tower, warm: np.ndarray,
-                                                             monkeypatch: pytest.MonkeyPatch) -> None:
-    """Beyond RECOVER_VIOLATION (segment 2 at 3 iterations: 48 mm) the stage gives up."""
+def test_a_feasible_unconverged_run_is_polished_with_the_fallback_hessian(
+        tower: Tower, warm: np.ndarray, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A run stopped at its iteration limit but feasible is solved once more from itself with
+    the limited-memory Hessian; the result is feasible either way (the polish, or what it
+    started from). Segment 1 of tower-3 at 10 iterations (measured: feasible there, unconverged)."""
     from lgp.refinement import stage
 
-    runs: list[Any] = []
-    real = stage.solve_program
-    monkeypatch.setattr(stage, "solve_program", lambda prog, options: runs.append(1) or real(prog, options))
-    options = RefineOptions(nlp=NlpOptions(max_iter=3))
+    runs = _counted_runs(monkeypatch)
+    options = RefineOptions(nlp=NlpOptions(max_iter=10))
     _, res = solve_stage(*tower.program_args(), warm, options, HESSIAN, None, no_rows(), WINDOW,
-                         tower.approaches()[2], tower.cands, tower.parts[2], recover=True)
-    assert not res.success and res.violation > stage.RECOVER_VIOLATION and len(runs) == 1
+                         tower.approaches()[1], tower.cands, tower.parts[1])
+    first = runs[0][0]
+    assert first.status == "Maximum_Iterations_Exceeded" and first.success  # (a precondition of this test)
+    assert len(runs) == 2 and runs[0][1].hessian == HESSIAN and runs[1][1].hessian == stage.FALLBACK_HESSIAN
+    assert runs[1][0].x.tolist() != first.x.tolist()
+    assert res.success
