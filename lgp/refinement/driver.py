@@ -284,7 +284,12 @@ def _path_solution(problem: Problem, bound: KeyframeBound, options: RefineOption
     place as the one before, or a round fails to solve: first with `REPAIR_SUBSTEPS` times the
     check points per step, each round with check points added where the certificate found the
     cut (and around it), each round warm-started from the last (the
-    first, if it fails from the path that cut through, from the path's own warm start)."""
+    first, if it fails from the path that cut through, from the path's own warm start).
+    A joint program (a short skeleton: its keyframes free) that ends infeasible, or whose first
+    densification does, is solved again segment by segment with its keyframes held at the
+    keyframe program's solution: measured on a Panda putting a box behind a shelf's lip, the
+    joint program slid the placed box off the board (`inside` violated by 4 cm) and stopped
+    there, on seeds 1 and 3 of 0-5; held, 4 of seeds 0-5 were certified, against 2."""
     checkpoint("the path's warm start")
     skeleton = bound.skeleton
     sol = Solution(skeleton, "infeasible", stages={"keyframes": bound.result},
@@ -298,9 +303,14 @@ def _path_solution(problem: Problem, bound: KeyframeBound, options: RefineOption
     x0 = _perturbed(world, start, skeleton_rng(skeleton, options.seed + 1))
     rows = _path_rows(problem, bound, layout)
     if rows.segments is not None:  # the keyframes are held: exactly the keyframe program's
-        x0.reshape(layout.points, world.nq)[layout.keyframes()] = bound.q
+        rows, x0 = _keyframes_held(problem, bound, layout, x0)
     sol = _path(problem, sol, layout, x0, options, deadline, t1, "path", rows)
     stage = "path"
+    if sol.status == "infeasible" and rows.segments is None and "path" in sol.stages:
+        # the joint program left the keyframes' basin: segment by segment with them held
+        rows, x0 = _keyframes_held(problem, bound, layout, x0)
+        sol, stage = _path(problem, replace(sol, stages=dict(sol.stages)), layout, x0, options, deadline, t1,
+                           "path_held", rows), "path_held"
     before: tuple[float, tuple[float, ...]] = (np.inf, ())
     for r in range(REPAIR_ROUNDS):
         cuts = _corner_cuts(sol)
@@ -317,9 +327,12 @@ def _path_solution(problem: Problem, bound: KeyframeBound, options: RefineOption
         repaired = _path(problem, replace(sol, stages=dict(sol.stages)), layout, x, options, deadline, t1,
                          stage, rows, which)
         if repaired.status == "infeasible" and r == 0:
-            # stuck where it cut through: from the warm start instead
+            # stuck where it cut through: from the warm start instead, with the keyframes held
             stage = "path_dense_from_start"
-            x_from = x0 if rows.segments is None else _restarted(x, x0, which, opts.steps, world.nq)
+            if rows.segments is None:
+                rows, x0 = _keyframes_held(problem, bound, layout, x0)
+                which = list(range(len(skeleton)))
+            x_from = _restarted(x, x0, which, opts.steps, world.nq)
             repaired = _path(problem, replace(sol, stages=dict(sol.stages)), layout, x_from, options,
                              deadline, t1, stage, rows, which)
         if repaired.status not in ("solved", "uncertified"):
@@ -412,14 +425,25 @@ class PathRows:
     segments: list[NamedRows | None] | None = None
 
 
-def _path_rows(problem: Problem, bound: KeyframeBound, layout: Layout) -> PathRows:
+def _path_rows(problem: Problem, bound: KeyframeBound, layout: Layout, held: bool | None = None) -> PathRows:
+    """The path program's rows: segment by segment with the keyframes held (`held`; None: for
+    skeletons of SEGMENTED_ACTIONS actions or more), else one joint program."""
     checkpoint("the approach rows")
     switches, modes = problem.modes(bound.skeleton)
     args = (problem.world, layout, modes, switches, dict(problem.refinement.approach),
             dict(problem.refinement.approach_axis))
-    if segmented(layout.actions, layout.steps):
+    if segmented(layout.actions, layout.steps) if held is None else held:
         return PathRows(bound.named, None, segment_approaches(*args))
     return PathRows(bound.named, path_rows(*args))
+
+
+def _keyframes_held(problem: Problem, bound: KeyframeBound, layout: Layout,
+                    x0: np.ndarray) -> tuple[PathRows, np.ndarray]:
+    """The rows of the path solved segment by segment, and x0 with its keyframes set to exactly
+    the keyframe program's solution (which they are held at)."""
+    x = np.array(x0, dtype=float)
+    x.reshape(layout.points, problem.world.nq)[layout.keyframes()] = bound.q
+    return _path_rows(problem, bound, layout, held=True), x
 
 
 def _path(problem: Problem, sol: Solution, layout: Layout, x0: np.ndarray, options: RefineOptions,

@@ -268,6 +268,32 @@ def test_a_short_skeleton_is_one_program_that_may_move_its_keyframes(loaded) -> 
     assert np.abs(traj.q[traj.keyframes] - first.q).max() > 1e-4  # the joint program shortened the path
 
 
+def test_a_joint_path_that_fails_is_solved_again_with_its_keyframes_held(
+        loaded, monkeypatch: pytest.MonkeyPatch) -> None:  # type: ignore[no-untyped-def]
+    """When the joint program of a short skeleton ends infeasible (here made to: its result is
+    replaced by IPOPT's local-infeasibility verdict), the path is solved again segment by segment
+    with the keyframes held at the keyframe program's solution, and that is certified."""
+    problem = loaded(SHORT)
+    skeleton = lgp.read_skeleton(f"skeletons/{SHORT}.yaml", problem)
+    real = driver.solve_stage
+
+    def failing(*args: Any, **kw: Any) -> Any:  # the joint path program only (keyframes: 1 step)
+        prog, res = real(*args, **kw)
+        if args[1].steps == 1:
+            return prog, res
+        return prog, replace(res, success=False, status="Infeasible_Problem_Detected", violation=0.03)
+
+    monkeypatch.setattr(driver, "solve_stage", failing)
+    result, calls = _solve_spied(problem, skeleton)
+    assert result.status == "solved", result.reason
+    best = result.best
+    assert best.stages["path"].status == "Infeasible_Problem_Detected" and best.stages["path_held"].success
+    assert best.certificate is not None and best.certificate.ok, best.certificate.summary()
+    assert calls and calls[0][1] is None  # every segment
+    traj = best.trajectory
+    np.testing.assert_array_equal(traj.q[traj.keyframes], _bound(problem, skeleton).q)  # exactly: held
+
+
 def _counted_runs(monkeypatch: pytest.MonkeyPatch) -> list[tuple[Any, Any]]:
     """Every (result, NlpOptions) of solve_program from now on."""
     from lgp.refinement import stage
