@@ -144,7 +144,8 @@ def verdict(out: SearchOutcome, options: SolveOptions, searched: bool = True) ->
         return "unreachable", "the goal is symbolically unreachable from the initial state"
     if out.limit == "length" or not searched:
         return _length_verdict(out, options, tried, searched)
-    return "infeasible", f"every skeleton there is was tried ({len(out.failed)}) and failed; " + tried
+    again = f", {stats.revisits} of their paths again with other seeds" if stats.revisits else ""
+    return "infeasible", f"every skeleton there is was tried ({len(out.failed)}{again}) and failed; " + tried
 
 
 def _length_verdict(out: SearchOutcome, options: SolveOptions, tried: str, searched: bool) -> tuple[str, str]:

@@ -23,8 +23,9 @@ from lgp.resources import GB, Limits, check
 #: IPOPT stops of a feasible iterate short of any convergence test, which a polish solves once
 #: more from itself (an "acceptable" stop has passed IPOPT's acceptable-level tests: no polish)
 UNCONVERGED = ("Maximum_Iterations_Exceeded", "Restoration_Failed")
-#: rounds of adding violated rows left out
-ROUNDS = 3
+#: rounds of adding violated rows left out (after the first run; the polish and the recovery run
+#: are not counted)
+ROUNDS = 2
 #: the Hessian a path run that stopped unconverged and infeasible is solved once more with, from
 #: where it stopped (`solve_stage(recover=True)`), and a failed keyframe program's retry
 #: (lgp.refinement.driver.keyframe_bound). The exact-pose Hessians (lgp.refinement.nlp) take each distance
@@ -60,7 +61,8 @@ def solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list[
                 part: Part | None = None, recover: bool = False) -> tuple[Program, NlpResult]:
     """Solve with the distance rows within `window` [m] of their margin at the warm start; if
     a row left out ends up violated, add the rows near the solution and solve again from it
-    (at most ROUNDS rounds). A solution IPOPT stopped short of convergence (UNCONVERGED) that
+    (at most ROUNDS times; a solution that still leaves out a violated row then is none). A
+    solution IPOPT stopped short of convergence (UNCONVERGED) that
     violates no row left out is solved once more from itself, so that it converges; if that
     polish fails, the solution it started from stands. IPOPT stops at the deadline.
     `initial`: the candidates if already built; `part`: only that part is solved. `recover`: a
@@ -74,7 +76,8 @@ def solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list[
     limits = limits_of(options, deadline)
     cands: Candidates | None = initial
     active = initial.near(x0, window) & allowed
-    for _ in range(ROUNDS):
+    added = 0
+    while True:  # each branch that continues runs once (recover, polish) or ROUNDS times (missed rows)
         if _stop(limits, polished):
             return polished  # type: ignore[return-value]
         prog = build_program(world, layout, modes, switches, x0=x0, active=active, cands=cands, named=named,
@@ -89,19 +92,32 @@ def solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list[
             return polished  # the polish lost feasibility: keep what it started from (all rows checked)
         if not res.success:
             if not (recover and res.status in UNCONVERGED and polished is None):
-                break
+                return prog, res
             recover, hessian = False, FALLBACK_HESSIAN
             active, x0 = active | (_near(prog, res.x, window) & allowed), res.x
             continue
         missed = _missed(prog, res.x, allowed, window)
+        if missed is not None and added == ROUNDS:
+            return polished if polished is not None else (prog, _left_out(prog, res, allowed))
         if missed is not None:
-            active, x0 = prog.active | (missed & allowed), res.x
+            added += 1
+            active, x0 = active | (missed & allowed), res.x
             continue
         if res.status in UNCONVERGED and polished is None:
             polished, x0, hessian = (prog, res), res.x, FALLBACK_HESSIAN  # short of convergence: once more
             continue
-        break
-    return prog, res
+        return prog, res
+
+
+def _left_out(prog: Program, res: NlpResult, allowed: np.ndarray) -> NlpResult:
+    """A result that violates rows the program left out, after the last round that adds them:
+    not a solution, and its worst violation is theirs (measured: a held box 34 mm into a shelf
+    board, row left out, came back as a solution before the rounds were counted apart from the
+    polish and recovery runs)."""
+    cands = prog.candidates
+    assert cands is not None and prog.active is not None
+    short = np.where(~prog.active & allowed, cands.margins - cands.distances(res.x), -np.inf)
+    return replace(res, success=False, violation=max(res.violation, float(short.max())), worst="collisions")
 
 
 def _near(prog: Program, x: np.ndarray, window: float, d: np.ndarray | None = None) -> np.ndarray:

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from lgp.logic.skeletons import SearchSpace, Skeleton, StateGraph, space_of
 from lgp.problem import Problem
@@ -42,6 +42,7 @@ class SearchStats:
     skipped: int = 0
     conflicts: int = 0  # conflicts learned (lgp.search.bounds)
     learned_skips: int = 0  # of the skipped nodes, those skipped by a conflict, unsolved
+    revisits: int = 0  # paths solved again after the tree was exhausted (`_revisit`)
     dropped: int = 0
     open_peak: int = 0
     exhausted: bool = False
@@ -92,6 +93,8 @@ def tree_search(
         if node is None:
             out.stats.exhausted = True
             out.limit = "open" if frontier.dropped else _beyond(space, out.stats.max_length, options)
+            if not out.solved and options.revisits:
+                _revisit(problem, bounds, out, options, deadline, report, t0)
             break
         if bounds.pruned_prefix(node.actions) is not None:
             out.stats.skipped += 1
@@ -181,13 +184,50 @@ def _evaluate(problem: Problem, bounds: PrefixBounds, skeleton: Skeleton, option
     return failed_keyframes(bound, reason)
 
 
+def revisit_seed(seed: int, k: int) -> int:
+    """The seed of the k-th revisit (k ≥ 1) of the skeletons whose paths failed."""
+    return (seed + REVISIT_SEED_STRIDE * k) % 2**32
+
+
+#: revisit k solves with seed + k × this (a prime: far from the seeds a user tries in a row)
+REVISIT_SEED_STRIDE = 7919
+
+
+def _revisit(problem: Problem, bounds: PrefixBounds, out: SearchOutcome, options: SolveOptions,
+             deadline: float, report: _Reporter, t0: float) -> None:
+    """After the tree is exhausted with nothing certified: the skeletons whose keyframes were
+    feasible but whose paths failed are solved again, in the order tried, each revisit with
+    another seed (`revisit_seed`: other warm-start noise, another OMPL path and another keyframe
+    restart), up to `options.revisits` rounds, until one is certified or a limit is hit. A failed
+    path is IPOPT's local verdict, and with feasible keyframes not the skeleton's: it is not a
+    reason to answer "infeasible" while the budget lasts."""
+    limits = limits_of(options, deadline)
+    tried = [sol.skeleton for sol in out.failed if "path" in sol.stages]
+    for k in range(1, options.revisits + 1):
+        for skeleton in tried:
+            kind = limits.hit()
+            if kind is not None:
+                out.limit = kind
+                return
+            report("revisit", str(skeleton), f"round {k}")
+            bound = bounds.keyframes(skeleton)
+            sol = refined_path(problem, bound, replace(options, seed=revisit_seed(options.seed, k)), deadline)
+            out.stats.revisits += 1
+            if sol.status == "solved" or stage_limit(sol.status):
+                _record(out, sol, t0, options.action_cost_weight, new=False)
+                report("verdict", str(skeleton), sol.status + (f": {sol.reason}" if sol.reason else ""))
+                return
+
+
 def ranking_cost(sol: Solution, action_cost_weight: float) -> float:
     """What certified skeletons are ranked by: path cost + weight × Σ action costs."""
     return sol.cost + action_cost_weight * sol.action_cost if action_cost_weight else sol.cost
 
 
-def _record(out: SearchOutcome, sol: Solution, t0: float, action_cost_weight: float = 1.0) -> None:
-    out.stats.skeletons += 1
+def _record(out: SearchOutcome, sol: Solution, t0: float, action_cost_weight: float = 1.0,
+            new: bool = True) -> None:
+    """Keep a skeleton's Solution (`new`: a skeleton not tried before, counted as tried)."""
+    out.stats.skeletons += new
     out.stats.paths += "path" in sol.stages
     now = time.perf_counter() - t0
     if sol.status != "solved":

@@ -1,5 +1,6 @@
 """What the search reports while it works: one Event per step (the symbolic search done, a
-skeleton or prefix whose keyframes are solved, a path solved, a verdict), for a progress line
+skeleton or prefix whose keyframes are solved, a path solved, a verdict, a failed path solved
+again with another seed once the tree is exhausted), for a progress line
 (lgp.cli) or a log. A `Progress` is any callable taking an Event; it must be quick."""
 
 from __future__ import annotations
@@ -9,7 +10,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 #: the kinds of Event, in the order a skeleton's go
-KINDS = ("symbolic", "keyframes", "path", "verdict", "done")
+KINDS = ("symbolic", "keyframes", "path", "verdict", "revisit", "done")
 
 
 @dataclass(frozen=True)

@@ -40,6 +40,9 @@ class SolveOptions(RefineOptions):
     # (:action-costs): 0 ranks by path cost alone; with unit costs a weight makes each action dearer,
     # so a user can prefer fewer actions
     action_cost_weight: float = 1.0
+    # rounds of solving again, each with another seed, the skeletons whose keyframes were feasible
+    # but whose paths failed, once the tree is exhausted with nothing certified (0: none)
+    revisits: int = 3
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -53,3 +56,4 @@ class SolveOptions(RefineOptions):
         number("round_trips", self.round_trips, 0, 100, integer=True)
         number("max_states", self.max_states, 1, 10**9, integer=True)
         number("action_cost_weight", self.action_cost_weight, 0.0)
+        number("revisits", self.revisits, 0, 1000, integer=True)

@@ -356,3 +356,27 @@ def test_a_feasible_unconverged_run_is_polished_with_the_fallback_hessian(
     assert len(runs) == 2 and runs[0][1].hessian == HESSIAN and runs[1][1].hessian == stage.FALLBACK_HESSIAN
     assert runs[1][0].x.tolist() != first.x.tolist()
     assert res.success
+
+
+def test_a_solution_that_still_leaves_out_violated_rows_after_the_last_round_is_none(
+        tower: Tower, warm: np.ndarray, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Segment 2 of tower-3 solved with no distance row at first (the active set made empty)
+    ends with rows left out violated by centimetres. With no round left to add them, that is no
+    solution, and its violation and worst block are theirs (they used to come back as a
+    solution when the last round had found them); with the rounds, it is solved."""
+    from lgp.refinement import stage
+    from lgp.refinement.program import Candidates
+
+    monkeypatch.setattr(Candidates, "near", lambda self, x, window: np.zeros(self.margins.size, dtype=bool))
+    args = (*tower.program_args(), warm, RefineOptions(), HESSIAN, None, no_rows(), WINDOW,
+            tower.approaches()[2], tower.cands, tower.parts[2])
+    monkeypatch.setattr(stage, "ROUNDS", 0)
+    prog, res = solve_stage(*args)
+    cands = prog.candidates
+    assert cands is not None and prog.active is not None and not prog.active.any()
+    short = (cands.margins - cands.distances(res.x))[tower.parts[2].rows].max()
+    assert not res.success and res.worst == "collisions" and res.violation == pytest.approx(short)
+    assert short > 0.005
+    monkeypatch.setattr(stage, "ROUNDS", 2)
+    prog, res = solve_stage(*args)
+    assert res.success and prog.active is not None and prog.active.any()
