@@ -375,6 +375,8 @@ def homotopy_start(problem: Problem, bound: KeyframeBound, start: np.ndarray, se
     return out.ravel()
 
 
+#: the path stages solved from a warm start (the others start from a solution)
+FROM_WARM_START = ("path", "path_held", "path_dense_from_start")
 #: where [fraction of a step] more check points sit on the step into a pre-grasp point and the
 #: step out of a post-release point: the hand comes closest to the object there, often from far
 #: (measured: under panda_ceiling's low slab the hand swooped from 33 cm to 1.5 cm above b1 in
@@ -453,15 +455,17 @@ def _path(problem: Problem, sol: Solution, layout: Layout, x0: np.ndarray, optio
     solved segment by segment solves only segments `which` (all by default)."""
     switches, modes, nq = *problem.modes(sol.skeleton), problem.world.nq
     failed: int | None = None
+    fresh = stage in FROM_WARM_START  # x0 is a warm start, not a solution (lgp.refinement.stage)
     try:
         if rows.segments is None:
             hessian = path_hessian(options.path_hessian, layout.points * nq)
             prog, path = solve_stage(problem.world, layout, modes, switches, x0, options, hessian, deadline,
-                                     rows.named, options.path_window, rows.approach, recover=True)
+                                     rows.named, options.path_window, rows.approach, recover=True,
+                                     fresh=fresh)
         else:
             hessian = path_hessian(options.path_hessian, (layout.steps - 1) * nq)
             prog, path, failed = solve_segments(problem.world, layout, modes, switches, x0, options, hessian,
-                                                deadline, rows.segments, options.path_window, which)
+                                                deadline, rows.segments, options.path_window, which, fresh)
     except LimitHit as hit:
         sol.stages[stage] = stopped(hit, x0)
         sol.status = failure_status(sol.stages[stage])

@@ -67,11 +67,12 @@ def segment_approaches(world: World, layout: Layout, modes: list[Mode], switches
 def solve_segments(world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None],
                    x0: np.ndarray, options: RefineOptions, hessian: str, deadline: float | None,
                    approach: list[NamedRows | None], window: float,
-                   which: list[int] | None = None) -> tuple[Program, NlpResult, int | None]:
+                   which: list[int] | None = None,
+                   fresh: bool = False) -> tuple[Program, NlpResult, int | None]:
     """Solve segments `which` (all by default) in order from x0, each from where the others left
-    x: the last program, the result over the whole path (iterations and times summed, the worst
-    violation) and the segment that failed (None if none did; the segments after it are not
-    solved)."""
+    x (`fresh`: x0 is a warm start, lgp.refinement.stage.solve_stage): the last program, the
+    result over the whole path (iterations and times summed, the worst violation) and the
+    segment that failed (None if none did; the segments after it are not solved)."""
     t0 = time.perf_counter()
     initial = candidates(world, layout, modes, switches, window)
     parts = segment_parts(layout, initial)
@@ -82,7 +83,7 @@ def solve_segments(world: World, layout: Layout, modes: list[Mode], switches: li
         if not parts[j].free.any():
             continue
         prog, res = solve_stage(world, layout, modes, switches, x, options, hessian, deadline, no_rows(),
-                                window, approach[j], initial, parts[j], recover=True)
+                                window, approach[j], initial, parts[j], recover=True, fresh=fresh)
         iterations += res.iterations
         worst = max(worst, (res.violation, res.worst))
         x = res.x

@@ -26,6 +26,15 @@ UNCONVERGED = ("Maximum_Iterations_Exceeded", "Restoration_Failed")
 #: rounds of adding violated rows left out (after the first run; the polish and the recovery run
 #: are not counted)
 ROUNDS = 2
+#: the depth [m] beyond which a row left out that a solution violates means the iterates passed
+#: through a body rather than cut its corner (`solve_stage(fresh=True)`). Measured on
+#: panda_shelf_lip: from OMPL's path over the lip, the path shortened straight through the 1 cm
+#: lip and the 2 cm board, whose rows were left out (near nothing at the warm start), and the
+#: rounds after, from 20-63 mm inside, never got out. Solved again from the warm start with
+#: every row of those pairs, seeds 0-9 were all certified (4 of seeds 0-5 before). Doing so at
+#: once instead of as a fallback cost panda_ceiling 7 -> 45 s (its links went through the
+#: ceiling by up to 80 mm and the rounds from there recovered; 1,398 rows instead of 273).
+THROUGH = 0.01
 #: the Hessian a path run that stopped unconverged and infeasible is solved once more with, from
 #: where it stopped (`solve_stage(recover=True)`), and a failed keyframe program's retry
 #: (lgp.refinement.driver.keyframe_bound). The exact-pose Hessians (lgp.refinement.nlp) take each distance
@@ -58,55 +67,104 @@ def solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list[
                 x0: np.ndarray, options: RefineOptions, hessian: str,
                 deadline: float | None, named: NamedRows | None, window: float,
                 approach: NamedRows | None = None, initial: Candidates | None = None,
-                part: Part | None = None, recover: bool = False) -> tuple[Program, NlpResult]:
+                part: Part | None = None, recover: bool = False,
+                fresh: bool = False) -> tuple[Program, NlpResult]:
     """Solve with the distance rows within `window` [m] of their margin at the warm start; if
     a row left out ends up violated, add the rows near the solution and solve again from it
     (at most ROUNDS times; a solution that still leaves out a violated row then is none). A
     solution IPOPT stopped short of convergence (UNCONVERGED) that
     violates no row left out is solved once more from itself, so that it converges; if that
     polish fails, the solution it started from stands. IPOPT stops at the deadline.
-    `initial`: the candidates if already built; `part`: only that part is solved. `recover`: a
-    run that stops unconverged (UNCONVERGED) short of feasible is solved once more from where it
-    stopped, with the rows near it added and IPOPT's limited-memory Hessian (FALLBACK_HESSIAN),
-    which the rest of the stage keeps."""
+    `initial`: the candidates if already built; `part`: only that part is solved. `recover`
+    (paths): a run that stops unconverged (UNCONVERGED) short of feasible is solved once more
+    from where it stopped, with the rows near it added and IPOPT's limited-memory Hessian
+    (FALLBACK_HESSIAN), which the rest of the stage keeps. `fresh`: x0 is a warm start (not a
+    solution that may lie inside bodies already), and a stage that fails after its iterates
+    went through bodies whose rows were left out (violated by more than THROUGH) is solved once
+    more from it, with every row of those pairs of bodies."""
     initial = initial if initial is not None else candidates(world, layout, modes, switches, window)
     named = named if named is not None else skeleton_rows(world, modes, switches)
     allowed = part.rows if part is not None else np.ones(initial.margins.size, dtype=bool)
-    polished: tuple[Program, NlpResult] | None = None
-    limits = limits_of(options, deadline)
-    cands: Candidates | None = initial
+    stage = _Stage(world, layout, modes, switches, options, deadline, named, window, approach, initial, part,
+                   allowed)
     active = initial.near(x0, window) & allowed
-    added = 0
-    while True:  # each branch that continues runs once (recover, polish) or ROUNDS times (missed rows)
-        if _stop(limits, polished):
-            return polished  # type: ignore[return-value]
-        prog = build_program(world, layout, modes, switches, x0=x0, active=active, cands=cands, named=named,
-                             approach=approach)
-        prog = prog if part is None else held_outside(prog, x0, part.free)
-        if _stop(limits, polished):
-            return polished  # type: ignore[return-value]
-        res = solve_program(prog, replace(options.nlp, hessian=hessian, deadline=deadline,
-                                          max_memory_bytes=limits.max_memory_bytes))
-        cands = prog.candidates
-        if polished is not None and not res.success:
-            return polished  # the polish lost feasibility: keep what it started from (all rows checked)
-        if not res.success:
-            if not (recover and res.status in UNCONVERGED and polished is None):
-                return prog, res
-            recover, hessian = False, FALLBACK_HESSIAN
-            active, x0 = active | (_near(prog, res.x, window) & allowed), res.x
-            continue
-        missed = _missed(prog, res.x, allowed, window)
-        if missed is not None and added == ROUNDS:
-            return polished if polished is not None else (prog, _left_out(prog, res, allowed))
-        if missed is not None:
-            added += 1
-            active, x0 = active | (missed & allowed), res.x
-            continue
-        if res.status in UNCONVERGED and polished is None:
-            polished, x0, hessian = (prog, res), res.x, FALLBACK_HESSIAN  # short of convergence: once more
-            continue
-        return prog, res
+    through = np.zeros(initial.margins.size, dtype=bool)
+    prog, res = stage.rounds(x0, hessian, active, recover, through if fresh else None)
+    if fresh and not res.success and through.any() and limits_of(options, deadline).hit() is None:
+        again = stage.rounds(x0, hessian, active | (through & allowed), recover, None)
+        if again[1].success or again[1].violation < res.violation:
+            return again
+    return prog, res
+
+
+@dataclass(frozen=True)
+class _Stage:
+    """What the rounds of one stage share."""
+
+    world: World
+    layout: Layout
+    modes: list[Mode]
+    switches: list[Switch | None]
+    options: RefineOptions
+    deadline: float | None
+    named: NamedRows
+    window: float
+    approach: NamedRows | None
+    initial: Candidates
+    part: Part | None
+    allowed: np.ndarray
+
+    def rounds(self, x0: np.ndarray, hessian: str, active: np.ndarray, recover: bool,
+               through: np.ndarray | None) -> tuple[Program, NlpResult]:
+        """The active-set rounds from x0 (solve_stage); `through`, if given, collects the rows of
+        the pairs whose rows left out a solution violated by more than THROUGH."""
+        allowed, window = self.allowed, self.window
+        polished: tuple[Program, NlpResult] | None = None
+        limits = limits_of(self.options, self.deadline)
+        cands: Candidates | None = self.initial
+        added = 0
+        while True:  # each branch that continues runs once (recover, polish) or ROUNDS times (missed rows)
+            if _stop(limits, polished):
+                return polished  # type: ignore[return-value]
+            prog = build_program(self.world, self.layout, self.modes, self.switches, x0=x0, active=active,
+                                 cands=cands, named=self.named, approach=self.approach)
+            prog = prog if self.part is None else held_outside(prog, x0, self.part.free)
+            if _stop(limits, polished):
+                return polished  # type: ignore[return-value]
+            res = solve_program(prog, replace(self.options.nlp, hessian=hessian, deadline=self.deadline,
+                                              max_memory_bytes=limits.max_memory_bytes))
+            cands = prog.candidates
+            if polished is not None and not res.success:
+                return polished  # the polish lost feasibility: keep what it started from (all rows checked)
+            if not res.success:
+                if not (recover and res.status in UNCONVERGED and polished is None):
+                    return prog, res
+                recover, hessian = False, FALLBACK_HESSIAN
+                active, x0 = active | (_near(prog, res.x, window) & allowed), res.x
+                continue
+            missed = _missed(prog, res.x, allowed, window)
+            if missed is not None and through is not None:
+                through |= _passed_through(prog, res.x, allowed)
+            if missed is not None and added == ROUNDS:
+                return polished if polished is not None else (prog, _left_out(prog, res, allowed))
+            if missed is not None:
+                added += 1
+                active, x0 = active | (missed & allowed), res.x
+                continue
+            if res.status in UNCONVERGED and polished is None:
+                polished, x0, hessian = (prog, res), res.x, FALLBACK_HESSIAN  # unconverged: once more
+                continue
+            return prog, res
+
+
+def _passed_through(prog: Program, x: np.ndarray, allowed: np.ndarray) -> np.ndarray:
+    """Every row of each pair of bodies with a row left out (among `allowed`) that x violates
+    by more than THROUGH [m]."""
+    cands = prog.candidates
+    assert cands is not None and prog.active is not None
+    deep = ~prog.active & allowed & (cands.margins - cands.distances(x) > THROUGH)
+    pairs = {cands.keys[i][:2] for i in np.flatnonzero(deep)}
+    return np.array([key[:2] in pairs for key in cands.keys], dtype=bool)
 
 
 def _left_out(prog: Program, res: NlpResult, allowed: np.ndarray) -> NlpResult:

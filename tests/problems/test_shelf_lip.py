@@ -10,10 +10,11 @@ program cycled at the lip's face, two iterates 0.14 rad apart, and the path stop
 feasible at its iteration limit). With IPOPT's limited-memory Hessian as the fallback of a
 stalled run (lgp.refinement.stage.FALLBACK_HESSIAN) it solves on 10 of seeds 0-9 (stop 10), and
 at seed 0 its result passes the outside re-check.
-panda_shelf_lip solves on 4 of seeds 0-5 (stop 10). At seed 1 the path's lift step carries the
-box 25 cm in one step, through the board's edge between check points (the certificate finds it
-43 mm deep), and no densification leaves that tunnel: a strict xfail, to be removed once it
-solves. Both searches are slow tests (about 5 and 20 s).
+panda_shelf_lip, when it was written, solved on 4 of seeds 0-5: from OMPL's path over the lip,
+the path shortened straight through the 1 cm lip and the 2 cm board, whose rows the active set
+had left out, and never got out. Solved again from the warm start with every row of the pairs
+it went through (lgp.refinement.stage.THROUGH), it solves on 10 of seeds 0-9 (stop 10). Both
+searches are slow tests (about 5 and 20 s).
 """
 
 from __future__ import annotations
@@ -89,10 +90,7 @@ def test_the_ur5_solves_and_certifies_at_seed_0(loaded) -> None:  # type: ignore
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="seed 1: the lift step carries the box through the board's edge between check "
-                          "points, and densification does not leave that tunnel")
 def test_the_panda_solves_and_certifies_at_seed_1(loaded) -> None:  # type: ignore[no-untyped-def]
     import lgp
 
-    _solved_and_rechecked(loaded("panda_shelf_lip"), lgp.SolveOptions(seed=1, revisits=0, budget_s=30))
+    _solved_and_rechecked(loaded("panda_shelf_lip"), lgp.SolveOptions(seed=1))

@@ -380,3 +380,33 @@ def test_a_solution_that_still_leaves_out_violated_rows_after_the_last_round_is_
     monkeypatch.setattr(stage, "ROUNDS", 2)
     prog, res = solve_stage(*args)
     assert res.success and prog.active is not None and prog.active.any()
+
+
+def test_a_fresh_stage_that_went_through_bodies_is_solved_again_from_its_warm_start_with_their_rows(
+        tower: Tower, warm: np.ndarray, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Segment 2 of tower-3 with no distance row at first and no round to add the missed ones
+    ends more than THROUGH inside bodies whose rows were left out. Solved from a warm start
+    (`fresh`), the stage is solved once more from it with every row of those pairs of bodies,
+    and succeeds; from a solution (not fresh) it is not, and fails."""
+    from lgp.refinement import stage
+    from lgp.refinement.program import Candidates
+
+    monkeypatch.setattr(Candidates, "near", lambda self, x, window: np.zeros(self.margins.size, dtype=bool))
+    monkeypatch.setattr(stage, "ROUNDS", 0)
+    runs = _counted_runs(monkeypatch)
+    args = (*tower.program_args(), warm, RefineOptions(), HESSIAN, None, no_rows(), WINDOW,
+            tower.approaches()[2], tower.cands, tower.parts[2])
+    _, res = solve_stage(*args, recover=True)
+    assert not res.success and res.violation > stage.THROUGH and len(runs) == 1
+    runs.clear()
+    prog, res = solve_stage(*args, recover=True, fresh=True)
+    assert res.success and len(runs) == 2 and prog.active is not None
+    first = runs[0][0]
+    cands = prog.candidates
+    assert cands is not None
+    deep = (cands.margins - cands.distances(first.x) > stage.THROUGH) & tower.parts[2].rows
+    pairs = {cands.keys[i][:2] for i in np.flatnonzero(deep)}
+    assert pairs and all(prog.active[i] for i, key in enumerate(cands.keys)
+                         if key[:2] in pairs and tower.parts[2].rows[i])  # every row of those pairs
+    np.testing.assert_array_equal(runs[1][0].x[np.repeat(~tower.parts[2].free, tower.world.nq)],
+                                  warm[np.repeat(~tower.parts[2].free, tower.world.nq)])
