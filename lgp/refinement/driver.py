@@ -301,9 +301,10 @@ def _path_solution(problem: Problem, bound: KeyframeBound, options: RefineOption
         start = homotopy_start(problem, bound, start, options.seed, deadline)
     layout = Layout(len(skeleton), opts.steps, opts.substeps, approach_checks(len(skeleton), opts.steps))
     x0 = _perturbed(world, start, skeleton_rng(skeleton, options.seed + 1))
-    rows = _path_rows(problem, bound, layout)
-    if rows.segments is not None:  # the keyframes are held: exactly the keyframe program's
+    if segmented(layout.actions, layout.steps):  # the keyframes are held: exactly the keyframe program's
         rows, x0 = _keyframes_held(problem, bound, layout, x0)
+    else:
+        rows = _path_rows(problem, bound, layout, held=False)
     sol = _path(problem, sol, layout, x0, options, deadline, t1, "path", rows)
     stage = "path"
     if sol.status == "infeasible" and rows.segments is None and "path" in sol.stages:
@@ -427,14 +428,14 @@ class PathRows:
     segments: list[NamedRows | None] | None = None
 
 
-def _path_rows(problem: Problem, bound: KeyframeBound, layout: Layout, held: bool | None = None) -> PathRows:
-    """The path program's rows: segment by segment with the keyframes held (`held`; None: for
-    skeletons of SEGMENTED_ACTIONS actions or more), else one joint program."""
+def _path_rows(problem: Problem, bound: KeyframeBound, layout: Layout, held: bool) -> PathRows:
+    """The path program's rows: segment by segment with the keyframes held (`held`), else one
+    joint program."""
     checkpoint("the approach rows")
     switches, modes = problem.modes(bound.skeleton)
     args = (problem.world, layout, modes, switches, dict(problem.refinement.approach),
             dict(problem.refinement.approach_axis))
-    if segmented(layout.actions, layout.steps) if held is None else held:
+    if held:
         return PathRows(bound.named, None, segment_approaches(*args))
     return PathRows(bound.named, path_rows(*args))
 
