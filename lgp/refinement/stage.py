@@ -142,14 +142,14 @@ class _Stage:
                 recover, hessian = False, FALLBACK_HESSIAN
                 active, x0 = active | (_near(prog, res.x, window) & allowed), res.x
                 continue
-            missed = _missed(prog, res.x, allowed, window)
-            if missed is not None and through is not None:
-                through |= _passed_through(prog, res.x, allowed)
-            if missed is not None and added == ROUNDS:
-                return polished if polished is not None else (prog, _left_out(prog, res, allowed))
-            if missed is not None:
+            left = _missed(prog, res.x, allowed, window)
+            if left is not None and through is not None:
+                through |= _passed_through(prog, left[1], allowed)
+            if left is not None and added == ROUNDS:
+                return polished if polished is not None else (prog, _left_out(prog, res, allowed, left[1]))
+            if left is not None:
                 added += 1
-                active, x0 = active | (missed & allowed), res.x
+                active, x0 = active | (left[0] & allowed), res.x
                 continue
             if res.status in UNCONVERGED and polished is None:
                 polished, x0, hessian = (prog, res), res.x, FALLBACK_HESSIAN  # unconverged: once more
@@ -157,24 +157,24 @@ class _Stage:
             return prog, res
 
 
-def _passed_through(prog: Program, x: np.ndarray, allowed: np.ndarray) -> np.ndarray:
-    """Every row of each pair of bodies with a row left out (among `allowed`) that x violates
-    by more than THROUGH [m]."""
+def _passed_through(prog: Program, d: np.ndarray, allowed: np.ndarray) -> np.ndarray:
+    """Every row of each pair of bodies with a row left out (among `allowed`) violated by more
+    than THROUGH [m] at the distances `d` of the candidate rows."""
     cands = prog.candidates
     assert cands is not None and prog.active is not None
-    deep = ~prog.active & allowed & (cands.margins - cands.distances(x) > THROUGH)
+    deep = ~prog.active & allowed & (cands.margins - d > THROUGH)
     pairs = {cands.keys[i][:2] for i in np.flatnonzero(deep)}
     return np.array([key[:2] in pairs for key in cands.keys], dtype=bool)
 
 
-def _left_out(prog: Program, res: NlpResult, allowed: np.ndarray) -> NlpResult:
+def _left_out(prog: Program, res: NlpResult, allowed: np.ndarray, d: np.ndarray) -> NlpResult:
     """A result that violates rows the program left out, after the last round that adds them:
     not a solution, and its worst violation is theirs (measured: a held box 34 mm into a shelf
     board, row left out, came back as a solution before the rounds were counted apart from the
-    polish and recovery runs)."""
+    polish and recovery runs). `d`: the candidate rows' distances at res.x."""
     cands = prog.candidates
     assert cands is not None and prog.active is not None
-    short = np.where(~prog.active & allowed, cands.margins - cands.distances(res.x), -np.inf)
+    short = np.where(~prog.active & allowed, cands.margins - d, -np.inf)
     return replace(res, success=False, violation=max(res.violation, float(short.max())), worst="collisions")
 
 
@@ -188,16 +188,17 @@ def _near(prog: Program, x: np.ndarray, window: float, d: np.ndarray | None = No
     return out
 
 
-def _missed(prog: Program, x: np.ndarray, allowed: np.ndarray, window: float) -> np.ndarray | None:
+def _missed(prog: Program, x: np.ndarray, allowed: np.ndarray,
+            window: float) -> tuple[np.ndarray, np.ndarray] | None:
     """If a row the program left out (among `allowed`) is violated at x: the rows within
-    `window` [m] of their margin there, to add; else None."""
+    `window` [m] of their margin there, to add, and the candidate rows' distances at x; else None."""
     cands = prog.candidates
     if cands is None or prog.active is None or prog.active[allowed].all():
         return None
     d = cands.distances(x)
     if not (~prog.active & allowed & (d < cands.margins - 1e-6)).any():
         return None
-    return _near(prog, x, window, d)
+    return _near(prog, x, window, d), d
 
 
 def held_outside(prog: Program, x: np.ndarray, free: np.ndarray) -> Program:
