@@ -32,6 +32,16 @@ class Body:
             return self.size[1] / 2 + self.size[0]
         return self.size[1] / 2
 
+    def radius(self) -> float:
+        """The radius [m] of the smallest ball about the body's origin that holds it."""
+        if self.shape == "box":
+            return float(np.linalg.norm(self.size[:3])) / 2
+        if self.shape == "sphere":
+            return self.size[0]
+        if self.shape == "capsule":
+            return self.size[0] + self.size[1] / 2
+        return float(np.hypot(self.size[0], self.size[1] / 2))
+
     def footprint(self) -> np.ndarray:
         """Corners (4, 2) of the body's bottom face in its own x-y frame [m]."""
         if self.shape == "box":

@@ -22,8 +22,7 @@ def action_violations(program: Program, x: np.ndarray) -> np.ndarray:
     """Largest bound violation [m or rad] among the rows of each action at x (≥ 0)."""
     actions = program.layout.actions
     out = np.zeros(actions)
-    g = np.array(ca.Function("g", [program.x], [program.g])(x)).ravel()
-    over = np.maximum(program.lbg - g, g - program.ubg)
+    over = _over(program, x)
     for b in program.blocks:
         m = _KEYFRAME.match(b.name)
         if m and b.size and 1 <= int(m.group(1)) <= actions:
@@ -39,6 +38,13 @@ def action_violations(program: Program, x: np.ndarray) -> np.ndarray:
     return np.maximum(out, 0.0)
 
 
+def _over(program: Program, x: np.ndarray) -> np.ndarray:
+    """How far [m or rad] each row of the program lies outside its bounds at x (≤ 0 inside)."""
+    g = np.array(ca.Function("g", [program.x], [program.g])(x)).ravel()
+    over: np.ndarray = np.maximum(program.lbg - g, g - program.ubg)
+    return over
+
+
 def _action_of(program: Program, point: float) -> int:
     """The action whose segment holds path point `point` (fractional between points)."""
     return min(max(math.ceil(point / program.layout.steps) - 1, 0), program.layout.actions - 1)
@@ -52,16 +58,20 @@ CONFLICT_VIOLATION = 1e-3
 PLACEMENT_ROWS = ("on_surface", "upright", "inside", "centred")
 
 
+#: the grasp rows of a keyframe (lgp.refinement.keyframes.grasp_residuals)
+GRASP_ROWS = ("grasp_point", "grasp_down", "grasp_at", "grasp_faces", "grasp_level", "grasp_face")
+
+
 def collision_context(program: Program, x: np.ndarray) -> frozenset[str] | None:
     """The bodies a failed keyframe program's last action collides with, when its object's
-    placement is all it fails on: every row violated at the last keyframe is a placement row
-    or a distance row between objects, obstacles and the releasing hand (no other robot link,
-    no grasp row: then the robot's configuration, which other prefixes change, is part of the
-    cause). None
-    otherwise; the empty set if nothing collides (the object hovers over what is in the way)."""
-    last = program.layout.actions
-    g = np.array(ca.Function("g", [program.x], [program.g])(x)).ravel()
-    over = np.maximum(program.lbg - g, g - program.ubg)
+    placement or its hand's way onto the object is all it fails on: every row violated at the
+    last keyframe is a placement row or a distance row between objects, obstacles and the hand
+    that releases or grasps there (no other robot link, no grasp row: then the robot's
+    configuration, which other prefixes change, is part of the cause, or the run did not reach
+    its object, which tells nothing of what is in the way). None otherwise; the empty set if
+    nothing collides (the object hovers over what is in the way)."""
+    last, sw = program.layout.actions, program.switches[-1]
+    over = _over(program, x)
     for b in program.blocks:
         m = _KEYFRAME.match(b.name)
         if not (m and int(m.group(1)) == last and b.size) or b.name.rsplit(".", 1)[-1] in PLACEMENT_ROWS:
@@ -71,8 +81,8 @@ def collision_context(program: Program, x: np.ndarray) -> frozenset[str] | None:
     cands, out = program.candidates, set()
     if cands is None or not cands.margins.size:
         return frozenset()
-    sw = program.switches[-1]
-    hand = cands.world.hand(sw.leaver) if sw is not None and sw.leaver is not None else set()
+    hand = set().union(*(cands.world.hand(r) for r in (sw.leaver, sw.taker) if r is not None)) \
+        if sw is not None else set()
     short = cands.margins - cands.distances(x)
     checks = program.layout.check_points()
     for (a, b, c), v in zip(cands.keys, short):
@@ -82,3 +92,21 @@ def collision_context(program: Program, x: np.ndarray) -> frozenset[str] | None:
             return None
         out |= {r[1] for r in (a, b) if r[0] != "link"}
     return frozenset(out)
+
+
+def hand_at_fault(program: Program, x: np.ndarray, keyframe: int, hand: set) -> bool:
+    """Whether a failed program's rows violated at `keyframe` include a grasp row or a distance
+    row of a `hand` link: where another side of the grasp may be the way out."""
+    over = _over(program, x)
+    for b in program.blocks:
+        m = _KEYFRAME.match(b.name)
+        if m and int(m.group(1)) == keyframe and b.size and b.name.rsplit(".", 1)[-1] in GRASP_ROWS and \
+                over[b.start:b.start + b.size].max() > CONFLICT_VIOLATION:
+            return True
+    cands = program.candidates
+    if cands is None or not cands.margins.size:
+        return False
+    short = cands.margins - cands.distances(x)
+    checks, point = program.layout.check_points(), program.layout.keyframe(keyframe)
+    return any(v > CONFLICT_VIOLATION and checks[c].index == point and (a in hand or b in hand)
+               for (a, b, c), v in zip(cands.keys, short))

@@ -19,7 +19,8 @@ from lgp.logic.skeletons import Skeleton
 from lgp.modes.modes import Mode, Switch, fluent_roles
 from lgp.modes.trajectory import Trajectory
 from lgp.problem import Problem
-from lgp.refinement.blame import action_violations, collision_context
+from lgp.refinement.blame import action_violations, collision_context, hand_at_fault
+from lgp.refinement.grasp_sides import around_grasp, hold_at, side_starts
 from lgp.refinement.layout import Layout
 from lgp.refinement.named_rows import NamedRows
 from lgp.refinement.nlp import MEMORY_CAP, NlpResult
@@ -199,50 +200,120 @@ def keyframe_bound(problem: Problem, skeleton: Skeleton, options: RefineOptions,
     """Solve the keyframe program, warm-started from q0 (T+1, nq) or the start pose. IPOPT's
     "infeasible" is a local verdict: a program that fails is solved again from larger noise
     (RETRY_NOISE) with the limited-memory Hessian (lgp.refinement.stage.FALLBACK_HESSIAN;
-    `options.keyframe_attempts` in all) before it counts as infeasible. Attempts
-    numbered from `options.keyframe_attempts` on (`attempts`) start from random configurations
-    in the joint box instead (`_restart`): other basins, for when a path fails."""
+    `options.keyframe_attempts` in all) before it counts as infeasible, and, where the action
+    it blames fails at its hand (a grasp row, a distance of a hand link), from the other sides
+    of that grasp (lgp.refinement.grasp_sides). Attempts numbered from
+    `options.keyframe_attempts` on (`attempts`) start from random configurations in the joint
+    box instead (`_restart`): other basins, for when a path fails."""
     t0 = time.perf_counter()
     world = problem.world
     switches, modes = problem.modes(skeleton)
     layout = Layout(len(skeleton), 1, 0)
     q0 = np.tile(world.q_start(), (layout.points, 1)) if q0 is None else q0
-    best: tuple[Program, NlpResult] | None = None
     try:
         check(limits_of(options, deadline), "the keyframe program")
         named = skeleton_rows(world, modes, switches)
     except LimitHit as hit:
         return KeyframeBound(skeleton, stopped(hit, q0.ravel()), q0, time.perf_counter() - t0)
+    run = _KeyframeRuns(problem, skeleton, options, deadline, named)
     for attempt in attempts or range(max(1, options.keyframe_attempts)):
         rng = skeleton_rng(skeleton, options.seed, attempt)
         x0 = _restart(world, q0.ravel(), rng) if attempt >= options.keyframe_attempts else \
             _perturbed(world, q0.ravel(), rng, RETRY_NOISE if attempt else WARM_NOISE)
         retry = 0 < attempt < options.keyframe_attempts
+        if run.attempt(x0, FALLBACK_HESSIAN if retry else options.keyframe_hessian):
+            break
+    if attempts is None and run.sides_worth_trying():
+        for x0 in run.side_starts():
+            if run.attempt(x0, options.keyframe_hessian):
+                break
+    return run.bound(q0, t0)
+
+
+class _KeyframeRuns:
+    """The IPOPT runs of one keyframe program and the best of them: the first feasible one, or
+    of infeasible ones the nearest to feasible (it tells what to blame)."""
+
+    def __init__(self, problem: Problem, skeleton: Skeleton, options: RefineOptions,
+                 deadline: float | None, named: NamedRows) -> None:
+        self.problem, self.skeleton, self.options, self.deadline, self.named = \
+            problem, skeleton, options, deadline, named
+        self.switches, self.modes = problem.modes(skeleton)
+        self.layout = Layout(len(skeleton), 1, 0)
+        self.best: tuple[Program, NlpResult] | None = None
+        self.hit: LimitHit | None = None
+        self.stopped_at = np.zeros(0)  # the start of the run a limit stopped
+
+    def attempt(self, x0: np.ndarray, hessian: str) -> bool:
+        """Solve from x0; True if the runs are settled (feasible, stopped by a limit, a
+        structural refusal, or out of time)."""
         try:
-            prog, res = solve_stage(world, layout, modes, switches, x0, options,
-                                    FALLBACK_HESSIAN if retry else options.keyframe_hessian, deadline, named,
-                                    ACTIVE_WINDOW)
+            prog, res = solve_stage(self.problem.world, self.layout, self.modes, self.switches, x0,
+                                    self.options, hessian, self.deadline, self.named, ACTIVE_WINDOW)
         except LimitHit as hit:
-            if best is None:
-                return KeyframeBound(skeleton, stopped(hit, x0), q0, time.perf_counter() - t0, named=named)
-            best = (best[0], stopped(hit, best[1].x))
-            break
-        if best is None or res.success or res.status in STOPPED or \
-                res.violation < best[1].violation:
-            best = (prog, res)  # of infeasible attempts, the nearest to feasible tells what to blame
-        settled = res.success or res.status in STOPPED or \
-            res.status.startswith("structurally")
-        if settled or (deadline is not None and time.perf_counter() >= deadline):
-            break
-    assert best is not None  # the first attempt either returns or sets it
-    prog, res = best
-    frames = decode(prog, res.x, modes).frames if res.success else {}
-    bound = KeyframeBound(skeleton, res, prog.q_of(res.x), 0.0, named=named, frames=frames)
-    if not res.success and len(skeleton) and res.status not in STOPPED:  # a limit blames nothing
-        bound.blame = int(np.argmax(action_violations(prog, res.x)))
-        bound.context = collision_context(prog, res.x)
-    bound.time_s = time.perf_counter() - t0
-    return bound
+            self.hit = hit
+            self.stopped_at = x0
+            if self.best is not None:
+                self.best = (self.best[0], stopped(hit, self.best[1].x))
+            return True
+        if self.best is None or res.success or res.status in STOPPED or \
+                res.violation < self.best[1].violation:
+            self.best = (prog, res)
+        settled = res.success or res.status in STOPPED or res.status.startswith("structurally")
+        return settled or (self.deadline is not None and time.perf_counter() >= self.deadline)
+
+    def sides_worth_trying(self) -> bool:
+        """The runs failed on their own (no limit) and the action they blame fails at the hand
+        of its grasp or release."""
+        if self.best is None or self.hit is not None or not len(self.skeleton):
+            return False
+        prog, res = self.best
+        if res.success or res.status in STOPPED or res.status.startswith("structurally"):
+            return False
+        k = int(np.argmax(action_violations(prog, res.x))) + 1
+        hold = hold_at(self.switches, self.modes, k)
+        return hold is not None and hand_at_fault(prog, res.x, k, self.problem.world.hand(hold.robot))
+
+    def side_starts(self) -> list[np.ndarray]:
+        """Starts from the best run with the blamed action's grasp turned to its other sides."""
+        assert self.best is not None
+        prog, res = self.best
+        k = int(np.argmax(action_violations(prog, res.x))) + 1
+        hold = hold_at(self.switches, self.modes, k)
+        assert hold is not None
+        frames = decode(prog, res.x, self.modes).frames
+        return [q.ravel() for q in side_starts(self.problem.world, hold, prog.q_of(res.x), frames)]
+
+    def bound(self, q0: np.ndarray, t0: float) -> KeyframeBound:
+        """The keyframe bound of the best run; an infeasible one blames an action and, if it
+        collides only at the last action, names what with (`_context`)."""
+        if self.best is None:  # a limit stopped the first run
+            assert self.hit is not None
+            return KeyframeBound(self.skeleton, stopped(self.hit, self.stopped_at), q0,
+                                 time.perf_counter() - t0, named=self.named)
+        prog, res = self.best
+        frames = decode(prog, res.x, self.modes).frames if res.success else {}
+        bound = KeyframeBound(self.skeleton, res, prog.q_of(res.x), 0.0, named=self.named, frames=frames)
+        if not res.success and len(self.skeleton) and res.status not in STOPPED:  # a limit blames nothing
+            bound.blame = int(np.argmax(action_violations(prog, res.x)))
+            if bound.blame == len(self.skeleton) - 1:  # else the last action is not the (only) culprit
+                bound.context = self._context(prog, res)
+        bound.time_s = time.perf_counter() - t0
+        return bound
+
+    def _context(self, prog: Program, res: NlpResult) -> frozenset[str] | None:
+        """What the failed last action collides with (lgp.refinement.blame.collision_context);
+        for a grasp, every body its hand could touch on any side of the object (the sides
+        tried may each have hit others: lgp.refinement.grasp_sides.around_grasp)."""
+        context = collision_context(prog, res.x)
+        sw, k = self.switches[-1], len(self.skeleton)
+        if context is None or sw is None or sw.kind != "grasp":
+            return context
+        hold = hold_at(self.switches, self.modes, k)
+        assert hold is not None
+        frames = {b: f[k] for b, f in decode(prog, res.x, self.modes).frames.items()}
+        q = prog.q_of(res.x)[k, self.problem.world.q_slices[hold.robot]]
+        return around_grasp(self.problem.world, hold, q, frames, self.problem.scene.options.margin)
 
 
 def refined_path(problem: Problem, bound: KeyframeBound, options: RefineOptions,

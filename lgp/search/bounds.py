@@ -4,11 +4,12 @@ A prefix's keyframe program holds the constraints of its actions only; if it is 
 so is every skeleton that starts with it, and the search prunes that whole subtree. A
 feasible prefix's keyframes warm-start the programs of the skeletons below it.
 
-Conflicts: when a pruned prefix fails only because its last action a puts its object into
-collision with bodies that had not moved (obstacles, objects still where the scene put them;
-lgp.refinement.blame.collision_context), any other prefix that ends with a while those
-bodies have still not moved fails the same way: it is pruned without a solve (place(b1,
-spot) while b5 still stands on the spot, after any moves of other boxes).
+Conflicts: when a pruned prefix fails only because its last action a puts its object, or the
+hand that grasps it, into collision with bodies that had not moved (obstacles, objects still
+where the scene put them; lgp.refinement.blame.collision_context), any other prefix that ends
+with a while those bodies have still not moved fails the same way: it is pruned without a
+solve (place(b1, spot) while b5 still stands on the spot, after any moves of other boxes;
+pick(t) while the boxes its fingers hit on every side still stand around it).
 """
 
 from __future__ import annotations
@@ -59,19 +60,24 @@ class PrefixBounds:
         return self.cache[key]
 
     def _learn(self, skeleton: Skeleton, bound: KeyframeBound) -> None:
-        """Keep the conflict of a pruned prefix whose last action (a release) fails only to place
-        its object: the context is what it collides with and what rests on its support, every
-        one of them unmoved so far (else nothing is kept)."""
+        """Keep the conflict of a pruned prefix whose last action fails only to place its object
+        (a release) or only to get its hand onto it (a grasp): the context is what it collides
+        with and what rests on its support (a release), or the object and every object its hand
+        could touch around it (a grasp: lgp.refinement.grasp_sides.around_grasp), every one of
+        them unmoved so far (else nothing is kept)."""
         key = skeleton.actions
         if bound.context is None or not key:
             return
         switches, modes = self.problem.modes(skeleton)
         last = switches[-1]
-        if last is None or last.kind != "release":
+        if last is None or last.kind not in ("release", "grasp"):
             return
-        resting = {b for b, s in modes[-2].resting if s == last.support and b != last.object}
         movable = {b.name for b in self.problem.scene.objects}
-        context = frozenset((bound.context & movable) | resting) - {last.object}
+        if last.kind == "release":
+            resting = {b for b, s in modes[-2].resting if s == last.support and b != last.object}
+            context = frozenset((bound.context & movable) | resting) - {last.object}
+        else:  # a grasp: the object must not have moved either
+            context = frozenset(bound.context & movable) | {last.object}
         if not context or context & self.moved(key[:-1]):
             return
         self.conflicts.setdefault(key[-1], []).append(context)

@@ -55,6 +55,7 @@ def test_a_failed_keyframe_program_is_retried_with_the_fallback_hessian(monkeypa
     monkeypatch.setattr(driver, "solve_stage", recorded)
     opts = RefineOptions(nlp=NlpOptions(max_iter=2))
     bound = keyframe_bound(problem, skeleton, opts)
-    assert not bound.feasible and hessians == [opts.keyframe_hessian, FALLBACK_HESSIAN]
+    assert not bound.feasible and hessians[:2] == [opts.keyframe_hessian, FALLBACK_HESSIAN]
+    assert set(hessians[2:]) <= {opts.keyframe_hessian}  # the grasp's other side, if tried (grasp_sides)
     hessians.clear()
     assert keyframe_bound(problem, skeleton, RefineOptions()).feasible and hessians == [opts.keyframe_hessian]

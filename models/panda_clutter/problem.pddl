@@ -1,0 +1,6 @@
+(define (problem panda-clutter)
+  (:domain blocks)
+  (:objects panda - robot t n1 n2 n3 n4 - movable table goal - surface)
+  (:init (handempty panda) (on t table) (on n1 table) (on n2 table) (on n3 table) (on n4 table)
+         (clear t) (clear n1) (clear n2) (clear n3) (clear n4))
+  (:goal (on t goal)))

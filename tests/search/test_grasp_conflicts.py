@@ -1,0 +1,38 @@
+"""A grasp that fails only at its hand is a conflict of the object's neighbourhood
+(lgp.search.bounds, lgp.refinement.grasp_sides.around_grasp).
+
+panda_clutter: pick(t) fails while the four boxes around t stand where they are, on both sides
+of the grasp (fingers along y into n3 and n4, along x into n1 and n2). The conflict is t and
+every box the hand could touch around it: any prefix that leaves them all in place fails the
+same way and is pruned unsolved; one that moved any of them (n1, to the table) is not."""
+
+from __future__ import annotations
+
+import time
+
+import lgp
+from lgp.logic.skeletons import Skeleton, skeletons
+from lgp.search.bounds import PrefixBounds
+
+
+def test_a_pick_blocked_on_every_side_is_a_conflict_of_its_neighbours() -> None:
+    problem = lgp.load("models/panda_clutter")
+    plan = lgp.read_skeleton("skeletons/panda_clutter.yaml", problem)
+    pick_n1, place_n1, pick_t = plan.actions[0], plan.actions[1], plan.actions[4]
+    first = next(iter(skeletons(problem.task, 2)))  # pick(t) ; place(t, goal)
+    assert first.actions[0] == pick_t
+    bounds = PrefixBounds(problem, lgp.SolveOptions(), time.perf_counter() + 60)
+    bound = bounds.keyframes(Skeleton(first.actions[:1], first.states[:2]))
+    assert not bound.feasible and bound.blame == 0
+    assert bounds.conflicts[pick_t] == [frozenset({"t", "n1", "n2", "n3", "n4"})]
+    assert bounds.conflicted((pick_t,)) == (pick_t,)
+    assert bounds.conflicted((pick_n1, place_n1, pick_t)) is None  # n1 moved: it must be solved
+
+
+def test_once_both_neighbours_on_one_axis_moved_the_pick_is_feasible() -> None:
+    """n1 and n2 moved to the table: t is grasped from its free side, and nothing is learned."""
+    problem = lgp.load("models/panda_clutter")
+    plan = lgp.read_skeleton("skeletons/panda_clutter.yaml", problem)
+    bounds = PrefixBounds(problem, lgp.SolveOptions(), time.perf_counter() + 60)
+    bound = bounds.keyframes(Skeleton(plan.actions[:5], plan.states[:6]))
+    assert bound.feasible and not bounds.conflicts  # n1, n2 moved: t is grasped from its free side
