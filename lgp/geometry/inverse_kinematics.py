@@ -40,27 +40,38 @@ def gripper_pose(robot: Robot, q: np.ndarray) -> pin.SE3:
     return data.oMf[robot.gripper_frame].copy()
 
 
-def solve_ik(robot: Robot, q0: np.ndarray, target: pin.SE3, iterations: int = 200) -> IkResult:
+def solve_ik(robot: Robot, q0: np.ndarray, target: pin.SE3, iterations: int = 200,
+             position_only: bool = False) -> IkResult:
     """The joint values nearest (in the damped sense) to reaching `target` with the gripper
-    frame, from q0, every step clipped to the joint limits. Returns the best iterate."""
+    frame (its position alone if `position_only`: the error is then in metres), from q0, every
+    step clipped to the joint limits. Returns the best iterate."""
     model, frame = robot.model, robot.gripper_frame
     data = model.createData()
     q = np.clip(np.asarray(q0, dtype=float), robot.lower, robot.upper)
     best = IkResult(q, np.inf)
     for _ in range(iterations):
         pin.framesForwardKinematics(model, data, q)
-        here = data.oMf[frame].actInv(target)  # the target in the frame's own axes
-        error = pin.log6(here).vector
+        error, jac = _error(model, data, q, frame, target, position_only)
         norm = float(np.linalg.norm(error))
         if norm < best.error:
             best = IkResult(q.copy(), norm)
         if norm <= IK_TOLERANCE:
             break
-        jac = pin.computeFrameJacobian(model, data, q, frame, pin.LOCAL)
-        jac = pin.Jlog6(here.inverse()) @ jac
-        step = jac.T @ np.linalg.solve(jac @ jac.T + IK_DAMPING * np.eye(6), error)
+        step = jac.T @ np.linalg.solve(jac @ jac.T + IK_DAMPING * np.eye(len(error)), error)
         longest = float(np.abs(step).max())
         if longest > IK_STEP:
             step *= IK_STEP / longest
         q = np.clip(pin.integrate(model, q, step), robot.lower, robot.upper)
     return best
+
+
+def _error(model: pin.Model, data: pin.Data, q: np.ndarray, frame: int, target: pin.SE3,
+           position_only: bool) -> tuple[np.ndarray, np.ndarray]:
+    """The error of the frame from the target and its Jacobian in q's tangent space: the SE(3)
+    log in the frame's own axes (the world translation alone if `position_only`)."""
+    if position_only:
+        jac = pin.computeFrameJacobian(model, data, q, frame, pin.LOCAL_WORLD_ALIGNED)[:3]
+        return target.translation - data.oMf[frame].translation, jac
+    here = data.oMf[frame].actInv(target)  # the target in the frame's own axes
+    jac = pin.Jlog6(here.inverse()) @ pin.computeFrameJacobian(model, data, q, frame, pin.LOCAL)
+    return pin.log6(here).vector, jac

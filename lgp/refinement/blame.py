@@ -97,16 +97,27 @@ def collision_context(program: Program, x: np.ndarray) -> frozenset[str] | None:
 def hand_at_fault(program: Program, x: np.ndarray, keyframe: int, hand: set) -> bool:
     """Whether a failed program's rows violated at `keyframe` include a grasp row or a distance
     row of a `hand` link: where another side of the grasp may be the way out."""
+    return grasp_violated(program, x, keyframe) or bool(violated_links(program, x, keyframe) & hand)
+
+
+def grasp_violated(program: Program, x: np.ndarray, keyframe: int) -> bool:
+    """Whether a grasp row of `keyframe` is violated at x (by more than CONFLICT_VIOLATION)."""
     over = _over(program, x)
     for b in program.blocks:
         m = _KEYFRAME.match(b.name)
         if m and int(m.group(1)) == keyframe and b.size and b.name.rsplit(".", 1)[-1] in GRASP_ROWS and \
                 over[b.start:b.start + b.size].max() > CONFLICT_VIOLATION:
             return True
+    return False
+
+
+def violated_links(program: Program, x: np.ndarray, keyframe: int) -> set:
+    """The robot links (("link", robot, i)) of the distance rows violated at `keyframe` (by more
+    than CONFLICT_VIOLATION) at x."""
     cands = program.candidates
     if cands is None or not cands.margins.size:
-        return False
+        return set()
     short = cands.margins - cands.distances(x)
     checks, point = program.layout.check_points(), program.layout.keyframe(keyframe)
-    return any(v > CONFLICT_VIOLATION and checks[c].index == point and (a in hand or b in hand)
-               for (a, b, c), v in zip(cands.keys, short))
+    return {r for (a, b, c), v in zip(cands.keys, short)
+            if v > CONFLICT_VIOLATION and checks[c].index == point for r in (a, b) if r[0] == "link"}

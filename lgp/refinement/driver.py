@@ -19,7 +19,8 @@ from lgp.logic.skeletons import Skeleton
 from lgp.modes.modes import Mode, Switch, fluent_roles
 from lgp.modes.trajectory import Trajectory
 from lgp.problem import Problem
-from lgp.refinement.blame import action_violations, collision_context, hand_at_fault
+from lgp.refinement.arm_branches import branch_starts
+from lgp.refinement.blame import action_violations, collision_context, hand_at_fault, violated_links
 from lgp.refinement.grasp_sides import around_grasp, hold_at, side_starts
 from lgp.refinement.layout import Layout
 from lgp.refinement.named_rows import NamedRows
@@ -53,6 +54,8 @@ HOMOTOPY_TIME = 1.0
 WARM_NOISE, RETRY_NOISE = 0.01, 0.1
 #: random restarts stay this fraction of each joint's range away from its limits
 RESTART_SHRINK = 0.1
+#: the attempt number (skeleton_rng) whose noise draws the IK starts of other arm branches
+BRANCH_ATTEMPT = 1000
 
 
 def check_start(problem: Problem) -> None:
@@ -202,7 +205,8 @@ def keyframe_bound(problem: Problem, skeleton: Skeleton, options: RefineOptions,
     (RETRY_NOISE) with the limited-memory Hessian (lgp.refinement.stage.FALLBACK_HESSIAN;
     `options.keyframe_attempts` in all) before it counts as infeasible, and, where the action
     it blames fails at its hand (a grasp row, a distance of a hand link), from the other sides
-    of that grasp (lgp.refinement.grasp_sides). Attempts numbered from
+    of that grasp (lgp.refinement.grasp_sides), where another link of the arm collides, from
+    other branches of the arm (lgp.refinement.arm_branches). Attempts numbered from
     `options.keyframe_attempts` on (`attempts`) start from random configurations in the joint
     box instead (`_restart`): other basins, for when a path fails."""
     t0 = time.perf_counter()
@@ -223,10 +227,10 @@ def keyframe_bound(problem: Problem, skeleton: Skeleton, options: RefineOptions,
         retry = 0 < attempt < options.keyframe_attempts
         if run.attempt(x0, FALLBACK_HESSIAN if retry else options.keyframe_hessian):
             break
-    if attempts is None and run.sides_worth_trying():
-        for x0 in run.side_starts():
-            if run.attempt(x0, options.keyframe_hessian):
-                break
+    blamed = run.failed_alone() if attempts is None else None
+    for x0 in run.other_starts(blamed) if blamed is not None else []:
+        if run.attempt(x0, options.keyframe_hessian):
+            break
     return run.bound(q0, t0)
 
 
@@ -262,27 +266,32 @@ class _KeyframeRuns:
         settled = res.success or res.status in STOPPED or res.status.startswith("structurally")
         return settled or (self.deadline is not None and time.perf_counter() >= self.deadline)
 
-    def sides_worth_trying(self) -> bool:
-        """The runs failed on their own (no limit) and the action they blame fails at the hand
-        of its grasp or release."""
+    def failed_alone(self) -> int | None:
+        """The keyframe the runs blame if they failed on their own (no limit, no structural
+        refusal), else None."""
         if self.best is None or self.hit is not None or not len(self.skeleton):
-            return False
+            return None
         prog, res = self.best
         if res.success or res.status in STOPPED or res.status.startswith("structurally"):
-            return False
-        k = int(np.argmax(action_violations(prog, res.x))) + 1
-        hold = hold_at(self.switches, self.modes, k)
-        return hold is not None and hand_at_fault(prog, res.x, k, self.problem.world.hand(hold.robot))
+            return None
+        return int(np.argmax(action_violations(prog, res.x))) + 1
 
-    def side_starts(self) -> list[np.ndarray]:
-        """Starts from the best run with the blamed action's grasp turned to its other sides."""
+    def other_starts(self, k: int) -> list[np.ndarray]:
+        """Starts from the best run, blamed at keyframe k: its grasp turned to its other sides
+        where it fails at the hand (lgp.refinement.grasp_sides), the arm in other branches
+        where another link of the robot collides (lgp.refinement.arm_branches)."""
         assert self.best is not None
         prog, res = self.best
-        k = int(np.argmax(action_violations(prog, res.x))) + 1
+        world, q = self.problem.world, prog.q_of(res.x)
         hold = hold_at(self.switches, self.modes, k)
-        assert hold is not None
-        frames = decode(prog, res.x, self.modes).frames
-        return [q.ravel() for q in side_starts(self.problem.world, hold, prog.q_of(res.x), frames)]
+        out = []
+        if hold is not None and hand_at_fault(prog, res.x, k, world.hand(hold.robot)):
+            out += side_starts(world, hold, q, decode(prog, res.x, self.modes).frames)
+        arms = sorted({link[1] for link in violated_links(prog, res.x, k) if link not in world.hand(link[1])})
+        rng = skeleton_rng(self.skeleton, self.options.seed, BRANCH_ATTEMPT)
+        for robot in arms:
+            out += branch_starts(world, robot, q, k, rng)
+        return [start.ravel() for start in out]
 
     def bound(self, q0: np.ndarray, t0: float) -> KeyframeBound:
         """The keyframe bound of the best run; an infeasible one blames an action and, if it

@@ -1,0 +1,5 @@
+(define (problem planar2r-elbow)
+  (:domain pads)
+  (:objects arm - robot token - token pad_b pad_c - pad)
+  (:init (handempty arm) (on token pad_b))
+  (:goal (on token pad_c)))
