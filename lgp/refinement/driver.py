@@ -56,6 +56,11 @@ WARM_NOISE, RETRY_NOISE = 0.01, 0.1
 RESTART_SHRINK = 0.1
 #: the attempt number (skeleton_rng) whose noise draws the IK starts of other arm branches
 BRANCH_ATTEMPT = 1000
+#: IPOPT iterations of a keyframe run from another side of a grasp or another arm branch: a start
+#: in the right basin converges fast (measured: panda_clutter's pick of t from its free side in
+#: 12, planar2r_elbow's elbow-left pick in 9); on panda_ceiling, whose refutations all got
+#: them, 8 failed runs of up to 150 iterations cost 4.2 s of 12.9
+OTHER_START_ITER = 40
 
 
 def check_start(problem: Problem) -> None:
@@ -229,7 +234,7 @@ def keyframe_bound(problem: Problem, skeleton: Skeleton, options: RefineOptions,
             break
     blamed = run.failed_alone() if attempts is None else None
     for x0 in run.other_starts(blamed) if blamed is not None else []:
-        if run.attempt(x0, options.keyframe_hessian):
+        if run.attempt(x0, options.keyframe_hessian, OTHER_START_ITER):
             break
     return run.bound(q0, t0)
 
@@ -248,12 +253,15 @@ class _KeyframeRuns:
         self.hit: LimitHit | None = None
         self.stopped_at = np.zeros(0)  # the start of the run a limit stopped
 
-    def attempt(self, x0: np.ndarray, hessian: str) -> bool:
-        """Solve from x0; True if the runs are settled (feasible, stopped by a limit, a
-        structural refusal, or out of time)."""
+    def attempt(self, x0: np.ndarray, hessian: str, max_iter: int | None = None) -> bool:
+        """Solve from x0 (within `max_iter` IPOPT iterations if given); True if the runs are
+        settled (feasible, stopped by a limit, a structural refusal, or out of time)."""
+        nlp = self.options.nlp
+        options = self.options if max_iter is None else \
+            replace(self.options, nlp=replace(nlp, max_iter=min(max_iter, nlp.max_iter)))
         try:
             prog, res = solve_stage(self.problem.world, self.layout, self.modes, self.switches, x0,
-                                    self.options, hessian, self.deadline, self.named, ACTIVE_WINDOW)
+                                    options, hessian, self.deadline, self.named, ACTIVE_WINDOW)
         except LimitHit as hit:
             self.hit = hit
             self.stopped_at = x0
