@@ -20,7 +20,13 @@ from lgp.modes.modes import Mode, Switch, fluent_roles
 from lgp.modes.trajectory import Trajectory
 from lgp.problem import Problem
 from lgp.refinement.arm_branches import branch_starts
-from lgp.refinement.blame import action_violations, collision_context, hand_at_fault, violated_links
+from lgp.refinement.blame import (
+    CONFLICT_VIOLATION,
+    action_violations,
+    collision_context,
+    hand_at_fault,
+    violated_links,
+)
 from lgp.refinement.grasp_sides import around_grasp, hold_at, side_starts
 from lgp.refinement.layout import Layout
 from lgp.refinement.named_rows import NamedRows
@@ -234,7 +240,7 @@ def keyframe_bound(problem: Problem, skeleton: Skeleton, options: RefineOptions,
             break
     blamed = run.failed_alone() if attempts is None else None
     for x0 in run.other_starts(blamed) if blamed is not None else []:
-        if run.attempt(x0, options.keyframe_hessian, OTHER_START_ITER):
+        if run.attempt(x0, options.keyframe_hessian, other=True):
             break
     return run.bound(q0, t0)
 
@@ -253,12 +259,14 @@ class _KeyframeRuns:
         self.hit: LimitHit | None = None
         self.stopped_at = np.zeros(0)  # the start of the run a limit stopped
 
-    def attempt(self, x0: np.ndarray, hessian: str, max_iter: int | None = None) -> bool:
-        """Solve from x0 (within `max_iter` IPOPT iterations if given); True if the runs are
-        settled (feasible, stopped by a limit, a structural refusal, or out of time)."""
+    def attempt(self, x0: np.ndarray, hessian: str, other: bool = False) -> bool:
+        """Solve from x0; True if the runs are settled (feasible, stopped by a limit, a
+        structural refusal, or out of time). `other`: x0 is another side or branch
+        (`other_starts`): the run stops at OTHER_START_ITER iterations and replaces the best
+        only if it succeeds, so that a failure blames what the program's own starts found."""
         nlp = self.options.nlp
-        options = self.options if max_iter is None else \
-            replace(self.options, nlp=replace(nlp, max_iter=min(max_iter, nlp.max_iter)))
+        options = replace(self.options, nlp=replace(nlp, max_iter=min(OTHER_START_ITER, nlp.max_iter))) \
+            if other else self.options
         try:
             prog, res = solve_stage(self.problem.world, self.layout, self.modes, self.switches, x0,
                                     options, hessian, self.deadline, self.named, ACTIVE_WINDOW)
@@ -269,7 +277,7 @@ class _KeyframeRuns:
                 self.best = (self.best[0], stopped(hit, self.best[1].x))
             return True
         if self.best is None or res.success or res.status in STOPPED or \
-                res.violation < self.best[1].violation:
+                (not other and res.violation < self.best[1].violation):
             self.best = (prog, res)
         settled = res.success or res.status in STOPPED or res.status.startswith("structurally")
         return settled or (self.deadline is not None and time.perf_counter() >= self.deadline)
@@ -299,7 +307,22 @@ class _KeyframeRuns:
         rng = skeleton_rng(self.skeleton, self.options.seed, BRANCH_ATTEMPT)
         for robot in arms:
             out += branch_starts(world, robot, q, k, rng)
-        return [start.ravel() for start in out]
+        return [start.ravel() for start in out if self._clearer(prog, res.x, start.ravel(), k)]
+
+    @staticmethod
+    def _clearer(prog: Program, failed: np.ndarray, start: np.ndarray, k: int) -> bool:
+        """Whether a start collides less deeply at keyframe k than the failed run did (its worst
+        distance row there short of its margin by less): else it starts where the failed run
+        gave up, or worse (measured: panda_ceiling's other arm branches all hit the ceiling)."""
+        cands = prog.candidates
+        if cands is None or not cands.margins.size:
+            return True
+        checks, point = prog.layout.check_points(), prog.layout.keyframe(k)
+        at_k = np.array([checks[c].index == point for _, _, c in cands.keys])
+        if not at_k.any():
+            return True
+        short = [float((cands.margins - cands.distances(x))[at_k].max()) for x in (failed, start)]
+        return short[1] < max(short[0], CONFLICT_VIOLATION)
 
     def bound(self, q0: np.ndarray, t0: float) -> KeyframeBound:
         """The keyframe bound of the best run; an infeasible one blames an action and, if it

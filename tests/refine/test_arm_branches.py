@@ -60,3 +60,28 @@ def test_the_search_certifies_it() -> None:
     best = result.best
     assert result.status == "solved" and best is not None and best.certificate is not None and best.certificate.ok
     assert len(best.skeleton) == 2
+
+
+def test_a_start_no_clearer_than_the_failed_run_is_not_solved(elbow, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    """The failed run's keyframe 1 is 40 mm into the pillar: the elbow-left start is clear of
+    it and kept, the failed configuration itself (or one deeper in) is dropped unsolved."""
+    from lgp.refinement import driver
+
+    problem, skeleton = elbow
+    runs: list = []
+    real = driver.solve_stage
+
+    def recorded(*args, **kw):  # type: ignore[no-untyped-def]
+        runs.append(real(*args, **kw))
+        return runs[-1]
+
+    monkeypatch.setattr(driver, "solve_stage", recorded)
+    monkeypatch.setattr(arm_branches, "BRANCH_SAMPLES", 0)
+    keyframe_bound(problem, skeleton, RefineOptions())
+    prog, res = runs[0]
+    assert not res.success
+    q = prog.q_of(res.x)
+    left = q.copy()
+    left[1] = [0.6877, -1.4993]
+    assert driver._KeyframeRuns._clearer(prog, res.x, left.ravel(), 1)
+    assert not driver._KeyframeRuns._clearer(prog, res.x, res.x, 1)
