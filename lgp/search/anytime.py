@@ -82,7 +82,8 @@ def tree_search(
                            f"lengths ≤ {out.stats.max_length}")
     if space is None:
         return out
-    frontier = Frontier(space, out.stats.max_length, options.max_open, options.round_trips)
+    goal = frozenset().union(*(d.pos for d in problem.task.goal.disjuncts))
+    frontier = Frontier(space, out.stats.max_length, options.max_open, options.round_trips, goal)
     bounds = PrefixBounds(problem, options, deadline, report)
     while len(out.solved) < options.top_k and out.limit is None:
         kind = limits.hit()
@@ -168,7 +169,8 @@ class _Reporter:
 
 def _evaluate(problem: Problem, bounds: PrefixBounds, skeleton: Skeleton, options: SolveOptions,
               deadline: float, report: _Reporter) -> Solution:
-    """Keyframes of the whole skeleton; if infeasible, the prefix it blames; else the path."""
+    """Keyframes of the whole skeleton; if infeasible, the prefix it blames (if that is
+    feasible, the skeleton's keyframes once more from the prefix's); else the path."""
     bound = bounds.keyframes(skeleton)
     if bound.feasible:
         report("path", str(skeleton))
@@ -179,8 +181,12 @@ def _evaluate(problem: Problem, bounds: PrefixBounds, skeleton: Skeleton, option
         if not prefix.feasible and not prefix.stopped:
             reason += f"; so is its prefix up to action {i + 1}: that subtree is pruned"
         elif prefix.feasible:
-            reason += f"; its prefix up to action {i + 1} alone is feasible: " \
-                "the conflict is with later actions"
+            again = bounds.again_from_prefix(skeleton)
+            if again.feasible:
+                report("path", str(skeleton))
+                return refined_path(problem, again, options, deadline)
+            reason += f"; its prefix up to action {i + 1} alone is feasible, and from its keyframes " \
+                "the skeleton's are not: the conflict is with later actions"
     return failed_keyframes(bound, reason)
 
 

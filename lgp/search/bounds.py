@@ -59,6 +59,22 @@ class PrefixBounds:
                 self._learn(skeleton, bound)
         return self.cache[key]
 
+    def again_from_prefix(self, skeleton: Skeleton) -> KeyframeBound:
+        """The bound of a skeleton whose program failed though the prefix it blames turned out
+        feasible, solved once more from that prefix's keyframes (its last pose held for the
+        rest): the prefix may have been solved from a start the skeleton's program never saw (a
+        grasp's other side, another arm branch: lgp.refinement.grasp_sides, arm_branches).
+        Feasible, it replaces the failed bound and the skeleton is no longer pruned."""
+        key = skeleton.actions
+        self.report("keyframes", str(skeleton))
+        self.refined[key] += 1
+        bound = keyframe_bound(self.problem, skeleton, self.options, self._warm_start(key), self.deadline)
+        self.trace.append((key, bound.feasible))
+        if bound.feasible:
+            self.cache[key] = bound
+            self.pruned.discard(key)
+        return bound
+
     def _learn(self, skeleton: Skeleton, bound: KeyframeBound) -> None:
         """Keep the conflict of a pruned prefix whose last action fails only to place its object
         (a release) or only to get its hand onto it (a grasp): the context is what it collides

@@ -9,6 +9,11 @@ is loop-free again from there on (states before the trip may recur: the geometry
 Each trip costs two actions and the length limit holds, so the tree stays finite, and such
 prefixes come after the plain ones of equal promise.
 
+Among nodes of equal f, those whose prefix puts fewer objects where the goal wants another
+come first (`occupies`: an action adding p(b, s) where the goal has p(c, s), c ≠ b, and not
+p(b, s): a box parked on the goal region of another, a block stacked where another belongs).
+It is an order, not a pruning: such prefixes are still searched, after the others.
+
 A node whose state satisfies the goal is a leaf (a complete skeleton). The open list is
 capped: past `max_open` nodes the worst are dropped and the drop is counted, so memory
 stays bounded on domains whose trees explode.
@@ -22,7 +27,7 @@ from dataclasses import dataclass, field
 from itertools import count
 
 from lgp.logic.skeletons import SearchSpace, Skeleton
-from lgp.logic.strips import Action
+from lgp.logic.strips import Action, Atom
 
 
 @dataclass(frozen=True)
@@ -34,6 +39,7 @@ class Node:
     h: int
     trips: int = 0  # round trips (two actions back to the state before them) in the prefix
     since: int = 0  # the path is loop-free from this index on (the state the last trip returned to)
+    taken: int = 0  # actions of the prefix that occupy a place the goal wants for another object
 
     @property
     def f(self) -> int:
@@ -52,6 +58,7 @@ class Frontier:
     max_length: int
     max_open: int
     round_trips: int = 0
+    goal: frozenset[Atom] = frozenset()  # the goal's atoms (every alternative's), for `occupies`
     dropped: int = 0
     peak: int = 0
     _heap: list = field(default_factory=list)
@@ -66,7 +73,7 @@ class Frontier:
         return len(self._heap)
 
     def push(self, node: Node) -> None:
-        heapq.heappush(self._heap, (node.f, -len(node.actions), next(self._order), node))
+        heapq.heappush(self._heap, (node.f, node.taken, -len(node.actions), next(self._order), node))
         self.peak = max(self.peak, len(self._heap))
         if len(self._heap) > self.max_open:
             self._shrink()
@@ -85,7 +92,8 @@ class Frontier:
             if trip and not back:
                 continue
             since = len(node.path) if trip else node.since
-            self.push(Node(node.actions + (a,), node.path + (child,), h, node.trips + trip, since))
+            taken = node.taken + occupies(a, self.goal)
+            self.push(Node(node.actions + (a,), node.path + (child,), h, node.trips + trip, since, taken))
 
     def skeleton(self, node: Node) -> Skeleton:
         return Skeleton(node.actions, tuple(map(self.space.state, node.path)))
@@ -95,3 +103,15 @@ class Frontier:
         self.dropped += len(self._heap) - keep
         self._heap = heapq.nsmallest(keep, self._heap)
         heapq.heapify(self._heap)
+
+
+def occupies(action: Action, goal: frozenset[Atom]) -> bool:
+    """Whether `action` adds a binary atom p(b, s) that the goal does not want while it wants
+    p(c, s) for some other c: b takes a place the goal keeps for another object."""
+    for atom in action.add:
+        if len(atom.args) != 2 or atom in goal:
+            continue
+        if any(g.predicate == atom.predicate and len(g.args) == 2 and g.args[1] == atom.args[1]
+               and g.args[0] != atom.args[0] for g in goal):
+            return True
+    return False

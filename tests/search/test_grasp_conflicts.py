@@ -36,3 +36,22 @@ def test_once_both_neighbours_on_one_axis_moved_the_pick_is_feasible() -> None:
     bounds = PrefixBounds(problem, lgp.SolveOptions(), time.perf_counter() + 60)
     bound = bounds.keyframes(Skeleton(plan.actions[:5], plan.states[:6]))
     assert bound.feasible and not bounds.conflicts  # n1, n2 moved: t is grasped from its free side
+
+
+def test_a_skeleton_whose_blamed_prefix_is_feasible_is_solved_again_from_it() -> None:
+    """The skeleton's program failed at pick(t) (here: as if; seed 1 of the search did), but the
+    prefix up to it is feasible from the grasp's other side: from the prefix's keyframes the
+    skeleton's are feasible, replace the failure in the cache and are no longer pruned."""
+    from dataclasses import replace
+
+    problem = lgp.load("models/panda_clutter")
+    plan = lgp.read_skeleton("skeletons/panda_clutter.yaml", problem)
+    bounds = PrefixBounds(problem, lgp.SolveOptions(), time.perf_counter() + 60)
+    prefix = bounds.keyframes(Skeleton(plan.actions[:5], plan.states[:6]))
+    assert prefix.feasible
+    failed = replace(prefix, skeleton=plan, result=replace(prefix.result, success=False))
+    bounds.cache[plan.actions] = failed
+    bounds.pruned.add(plan.actions)
+    again = bounds.again_from_prefix(plan)
+    assert again.feasible and bounds.cache[plan.actions] is again and plan.actions not in bounds.pruned
+    assert abs(again.q[:6] - prefix.q).max() < 0.5  # it started from the prefix's keyframes

@@ -261,3 +261,33 @@ def test_a_learned_conflict_prunes_siblings_that_repeat_it(solved) -> None:  # t
     assert tried == ["pick(r,box,table) ; place(r,box,shelf)",
                      "pick(r,plug,shelf) ; place(r,plug,floor) ; pick(r,box,table) ; place(r,box,shelf)"]
     assert result.status == "solved" and search["skeletons"] == 2
+
+
+def test_prefixes_that_take_a_place_the_goal_keeps_for_another_object_come_last() -> None:
+    """panda_clutter: every 4-action skeleton moves one neighbour of t somewhere, then t to the
+    goal region. Parking the neighbour on the goal region (where the goal wants t) is tried after
+    every other place of equal length, not first as the order of generation had it; the same
+    skeletons are searched either way."""
+    from lgp.search.tree import occupies
+
+    task = lgp.load(ROOT / "models" / "panda_clutter").task
+    goal = frozenset().union(*(d.pos for d in task.goal.disjuncts))
+
+    def order(with_goal: bool) -> list[str]:
+        frontier = Frontier(search_space(task), 4, 10_000, 0, goal if with_goal else frozenset())
+        out = []
+        while (node := frontier.pop()) is not None:
+            if node.is_leaf:
+                out.append(str(frontier.skeleton(node)))
+            else:
+                frontier.expand(node)
+        return [s for s in out if s.count(";") == 3]
+
+    plain, ordered = order(False), order(True)
+    assert Counter(plain) == Counter(ordered) and len(plain) == 20
+    parked = [",goal) ; pick(panda,t," in s for s in ordered]
+    assert parked == sorted(parked) and 0 < sum(parked) < len(parked)  # all the parked ones last
+    assert ",goal) ; pick(panda,t," in plain[0]  # generation order had one first
+    place_n1_goal = next(a for a in task.actions if a.name == "place" and a.args[1:] == ("n1", "goal"))
+    place_t_goal = next(a for a in task.actions if a.name == "place" and a.args[1:] == ("t", "goal"))
+    assert occupies(place_n1_goal, goal) and not occupies(place_t_goal, goal)
