@@ -58,7 +58,8 @@ def test_the_elbow_left_start_solves_the_keyframes(elbow, monkeypatch) -> None: 
 def test_the_search_certifies_it() -> None:
     result = lgp.solve("models/planar2r_elbow", lgp.SolveOptions(seed=1))
     best = result.best
-    assert result.status == "solved" and best is not None and best.certificate is not None and best.certificate.ok
+    assert result.status == "solved" and best is not None
+    assert best.certificate is not None and best.certificate.ok
     assert len(best.skeleton) == 2
 
 
