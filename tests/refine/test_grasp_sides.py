@@ -40,13 +40,20 @@ def test_a_hold_runs_from_its_grasp_to_its_release(clutter) -> None:  # type: ig
     assert hold_at(switches, modes, 5) == Hold("panda", "t", "top", (5,))  # the prefix ends holding t
 
 
-def test_a_side_start_turns_the_hand_about_the_object_and_keeps_the_rest() -> None:
-    problem = lgp.load("models/panda_pick_place")
-    skeleton = lgp.read_skeleton("skeletons/panda_pick_place.yaml", problem)
+def _first_hold(name: str):  # type: ignore[no-untyped-def]
+    """A bundled problem, the keyframe bound of its skeleton file, and the hold of its first grasp."""
+    problem = lgp.load(f"models/{name}")
+    skeleton = lgp.read_skeleton(f"skeletons/{name}.yaml", problem)
     bound = keyframe_bound(problem, skeleton, RefineOptions())
     switches, modes = problem.modes(skeleton)
     hold = hold_at(switches, modes, 1)
-    assert bound.feasible and hold is not None and hold.keyframes == (1, 2)
+    assert bound.feasible and hold is not None
+    return problem, bound, hold
+
+
+def test_a_side_start_turns_the_hand_about_the_object_and_keeps_the_rest() -> None:
+    problem, bound, hold = _first_hold("panda_pick_place")
+    assert hold.keyframes == (1, 2)
     starts = side_starts(problem.world, hold, bound.q, bound.frames)
     assert len(starts) == 1  # a top grasp has one other side
     robot = problem.world.robots["panda"]
@@ -66,12 +73,7 @@ def test_a_side_start_turns_the_hand_about_the_object_and_keeps_the_rest() -> No
 
 def test_a_hand_that_cannot_turn_gets_no_side_start() -> None:
     """The x-z gantry has no joint that turns its gripper about the vertical."""
-    problem = lgp.load("models/gantry_tight")
-    skeleton = lgp.read_skeleton("skeletons/gantry_tight.yaml", problem)
-    bound = keyframe_bound(problem, skeleton, RefineOptions())
-    switches, modes = problem.modes(skeleton)
-    hold = hold_at(switches, modes, 1)
-    assert bound.feasible and hold is not None
+    problem, bound, hold = _first_hold("gantry_tight")
     assert side_starts(problem.world, hold, bound.q, bound.frames) == []
 
 

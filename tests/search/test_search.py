@@ -24,9 +24,10 @@ TINY = ROOT / "models" / "tiny"
 BLOCKED = Path(__file__).resolve().parent / "data" / "lab_blocked"
 
 
-def leaves(task, max_length: int, max_open: int = 10_000, round_trips: int = 0) -> list[str]:  # type: ignore
+def leaves(task, max_length: int, max_open: int = 10_000, round_trips: int = 0,  # type: ignore
+           goal: frozenset = frozenset()) -> list[str]:
     """The complete skeletons in the order the frontier pops them."""
-    frontier = Frontier(search_space(task), max_length, max_open, round_trips)
+    frontier = Frontier(search_space(task), max_length, max_open, round_trips, goal)
     out = []
     while (node := frontier.pop()) is not None:
         if node.is_leaf:
@@ -274,14 +275,8 @@ def test_prefixes_that_take_a_place_the_goal_keeps_for_another_object_come_last(
     goal = frozenset().union(*(d.pos for d in task.goal.disjuncts))
 
     def order(with_goal: bool) -> list[str]:
-        frontier = Frontier(search_space(task), 4, 10_000, 0, goal if with_goal else frozenset())
-        out = []
-        while (node := frontier.pop()) is not None:
-            if node.is_leaf:
-                out.append(str(frontier.skeleton(node)))
-            else:
-                frontier.expand(node)
-        return [s for s in out if s.count(";") == 3]
+        found = leaves(task, 4, goal=goal if with_goal else frozenset())
+        return [s for s in found if s.count(";") == 3]
 
     plain, ordered = order(False), order(True)
     assert Counter(plain) == Counter(ordered) and len(plain) == 20
