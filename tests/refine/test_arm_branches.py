@@ -55,12 +55,18 @@ def test_the_elbow_left_start_solves_the_keyframes(elbow, monkeypatch) -> None: 
     assert not keyframe_bound(problem, skeleton, RefineOptions()).feasible
 
 
-def test_the_search_certifies_it() -> None:
-    result = lgp.solve("models/planar2r_elbow", lgp.SolveOptions(seed=1))
+def test_the_search_certifies_it_and_the_outside_recheck_passes() -> None:
+    from outside.recheck import recheck
+
+    from lgp.io.result_json import result_dict
+
+    problem, options = lgp.load("models/planar2r_elbow"), lgp.SolveOptions(seed=1)
+    result = lgp.solve(problem, options)
     best = result.best
     assert result.status == "solved" and best is not None
     assert best.certificate is not None and best.certificate.ok
     assert len(best.skeleton) == 2
+    assert recheck(result_dict(problem, result, options)) == []
 
 
 def test_a_start_no_clearer_than_the_failed_run_is_not_solved(elbow, monkeypatch) -> None:  # type: ignore[no-untyped-def]
