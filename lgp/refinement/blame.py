@@ -66,15 +66,17 @@ def collision_context(program: Program, x: np.ndarray) -> frozenset[str] | None:
     """The bodies a failed keyframe program's last action collides with, when its object's
     placement or its hand's way onto the object is all it fails on: every row violated at the
     last keyframe is a placement row or a distance row between objects, obstacles and the hand
-    that releases or grasps there (no other robot link, no grasp row: then the robot's
-    configuration, which other prefixes change, is part of the cause, or the run did not reach
-    its object, which tells nothing of what is in the way). None otherwise; the empty set if
-    nothing collides (the object hovers over what is in the way)."""
+    that releases or grasps there (no other robot link: then the robot's configuration, which
+    other prefixes change, is part of the cause), or, for a grasp, a grasp row (the hand could
+    not get onto its object: the caller names everything around it as the context, not what
+    was hit, lgp.refinement.grasp_sides.around_grasp). None otherwise; the empty set if nothing
+    collides (the object hovers over what is in the way, or the hand over its object)."""
     last, sw = program.layout.actions, program.switches[-1]
     over = _over(program, x)
+    allowed = PLACEMENT_ROWS + (GRASP_ROWS if sw is not None and sw.kind == "grasp" else ())
     for b in program.blocks:
         m = _KEYFRAME.match(b.name)
-        if not (m and int(m.group(1)) == last and b.size) or b.name.rsplit(".", 1)[-1] in PLACEMENT_ROWS:
+        if not (m and int(m.group(1)) == last and b.size) or b.name.rsplit(".", 1)[-1] in allowed:
             continue
         if over[b.start:b.start + b.size].max() > CONFLICT_VIOLATION:
             return None

@@ -89,30 +89,40 @@ def side_starts(world: World, hold: Hold, q: np.ndarray, frames: dict[str, np.nd
     return out
 
 
-def hand_reach(world: World, robot: str, q: np.ndarray, centre: np.ndarray) -> float:
-    """The radius [m] of the ball about `centre` that holds `robot`'s hand geometry at its joint
-    values q (each hand geometry's bounding ball, from coal's local AABB)."""
+def hand_balls(world: World, robot: str, q: np.ndarray) -> list[tuple[np.ndarray, float]]:
+    """The bounding ball (world centre, radius [m]) of each of `robot`'s hand geometries at its
+    joint values q, from coal's local AABB."""
     rob = world.robots[robot]
     data, geoms = rob.model.createData(), pin.GeometryData(rob.geometry)
     pin.framesForwardKinematics(rob.model, data, np.asarray(q, dtype=float))
     pin.updateGeometryPlacements(rob.model, data, rob.geometry, geoms)
-    reach = 0.0
+    out = []
     for i in rob.gripper_geoms:
         shape = rob.geometry.geometryObjects[i].geometry
         shape.computeLocalAABB()
-        middle = geoms.oMg[i].act(np.asarray(shape.aabb_center, dtype=float))
-        reach = max(reach, float(np.linalg.norm(middle - centre)) + float(shape.aabb_radius))
-    return reach
+        out.append((geoms.oMg[i].act(np.asarray(shape.aabb_center, dtype=float)), float(shape.aabb_radius)))
+    return out
 
 
 def around_grasp(world: World, hold: Hold, q: np.ndarray, frames: dict[str, np.ndarray],
                  margin: float) -> frozenset[str]:
     """The objects and obstacles the hand of `hold` could touch on any side of its grasp at a
-    keyframe: those whose bounding ball comes within the hand's reach (`hand_reach`) and
-    `margin` of the object's centre. q: the robot's joint values there; frames: every object's
-    pose there (4, 4)."""
-    centre = frames[hold.object][:3, 3]
-    reach = hand_reach(world, hold.robot, q, centre) + margin
+    keyframe: those whose bounding ball comes within `margin` of the ring any of the hand's
+    bounding balls (`hand_balls`) sweeps as the hand turns about the object's vertical axis.
+    q: the robot's joint values there; frames: every object's pose there (4, 4)."""
+    pose = frames[hold.object]
+    axis, origin = pose[:3, 2], pose[:3, 3]
+
+    def cylindrical(p: np.ndarray) -> tuple[float, float]:  # (distance from the axis, height along it)
+        h = float((p - origin) @ axis)
+        return float(np.linalg.norm(p - origin - h * axis)), h
+
+    rings = [(*cylindrical(c), r) for c, r in hand_balls(world, hold.robot, q)]
     bodies = [(b, frames[b.name][:3, 3]) for b in world.scene.objects if b.name != hold.object]
     bodies += [(b, np.asarray(b.pose, dtype=float)[:3, 3]) for b in world.scene.obstacles]
-    return frozenset(b.name for b, at in bodies if np.linalg.norm(at - centre) - b.radius() < reach)
+    near = set()
+    for b, at in bodies:
+        rho, h = cylindrical(at)
+        if any(np.hypot(rho - rho_g, h - h_g) < r_g + b.radius() + margin for rho_g, h_g, r_g in rings):
+            near.add(b.name)
+    return frozenset(near)

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import time
 
+import pytest
+
 import lgp
 from lgp.logic.skeletons import Skeleton, skeletons
 from lgp.search.bounds import PrefixBounds
@@ -55,3 +57,24 @@ def test_a_skeleton_whose_blamed_prefix_is_feasible_is_solved_again_from_it() ->
     again = bounds.again_from_prefix(plan)
     assert again.feasible and bounds.cache[plan.actions] is again and plan.actions not in bounds.pruned
     assert abs(again.q[:6] - prefix.q).max() < 0.5  # it started from the prefix's keyframes
+
+
+def test_around_a_grasp_are_the_boxes_next_to_it_not_those_a_hand_width_away() -> None:
+    """The ring the hand's bounding balls sweep about t's axis reaches the neighbours 1.5 cm
+    away and the table under t, not a box moved 20 cm along the table."""
+    import numpy as np
+
+    from lgp.refinement.grasp_sides import Hold, around_grasp
+
+    problem = lgp.load("models/panda_clutter")
+    bounds = PrefixBounds(problem, lgp.SolveOptions(), time.perf_counter() + 60)
+    plan = lgp.read_skeleton("skeletons/panda_clutter.yaml", problem)
+    bound = bounds.keyframes(Skeleton(plan.actions[:5], plan.states[:6]))  # feasible: the hand on t
+    frames = {b: f[5] for b, f in bound.frames.items()}
+    hold, q = Hold("panda", "t", "top", (5,)), bound.q[5]
+    scene = {b.name: np.asarray(b.pose, float) for b in problem.scene.objects}
+    assert around_grasp(problem.world, hold, q, scene, 0.01) == {"n1", "n2", "n3", "n4", "table"}
+    away = dict(scene, n1=scene["n1"].copy())
+    away["n1"][:3, 3] += [0.0, 0.2, 0.0]
+    assert around_grasp(problem.world, hold, q, away, 0.01) == {"n2", "n3", "n4", "table"}
+    assert frames["t"][:3, 3] == pytest.approx(scene["t"][:3, 3], abs=1e-6)  # t where the scene put it
