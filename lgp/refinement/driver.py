@@ -64,7 +64,7 @@ RESTART_SHRINK = 0.1
 BRANCH_ATTEMPT = 1000
 #: IPOPT iterations of a keyframe run from another side of a grasp or another arm branch: a start
 #: in the right basin converges fast (measured: panda_clutter's pick of t from its free side in
-#: 12, planar2r_elbow's elbow-left pick in 9); on panda_ceiling, whose refutations all got
+#: 12, planar2r_elbow's elbow-left pick in 5); on panda_ceiling, whose refutations all got
 #: them, 8 failed runs of up to 150 iterations cost 4.2 s of 12.9
 OTHER_START_ITER = 40
 
