@@ -31,6 +31,14 @@ OTHER_BRANCH = 0.5
 SHRINK = 0.1
 
 
+def joint_box(lower: np.ndarray, upper: np.ndarray, centre: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(middle, half width) of the box random starts are drawn in: the joint limits shrunk by
+    SHRINK of their range, an infinite limit replaced by `centre` ± π."""
+    lo = np.where(np.isfinite(lower), lower, centre - np.pi)
+    hi = np.where(np.isfinite(upper), upper, centre + np.pi)
+    return (lo + hi) / 2, (hi - lo) / 2 * (1 - SHRINK)
+
+
 def branch_starts(world: World, robot: str, q: np.ndarray, keyframe: int,
                   rng: np.random.Generator) -> list[np.ndarray]:
     """Keyframe starts (T+1, nq): q (T+1, nq) with `robot`'s joints at `keyframe` in another
@@ -38,9 +46,7 @@ def branch_starts(world: World, robot: str, q: np.ndarray, keyframe: int,
     rob, block = world.robots[robot], world.q_slices[robot]
     here = q[keyframe, block]
     target = gripper_pose(rob, here)
-    lo = np.where(np.isfinite(rob.lower), rob.lower, -np.pi)
-    hi = np.where(np.isfinite(rob.upper), rob.upper, np.pi)
-    mid, half = (lo + hi) / 2, (hi - lo) / 2 * (1 - SHRINK)
+    mid, half = joint_box(rob.lower, rob.upper, np.zeros_like(here))
     kept: list[np.ndarray] = []
     draws = rng.uniform(mid - half, mid + half, size=((BRANCH_SAMPLES + 1) // 2, len(mid)))
     for sample in np.concatenate([draws, 2 * mid - draws], axis=1).reshape(-1, len(mid))[:BRANCH_SAMPLES]:

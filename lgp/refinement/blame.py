@@ -96,12 +96,6 @@ def collision_context(program: Program, x: np.ndarray) -> frozenset[str] | None:
     return frozenset(out)
 
 
-def hand_at_fault(program: Program, x: np.ndarray, keyframe: int, hand: set) -> bool:
-    """Whether a failed program's rows violated at `keyframe` include a grasp row or a distance
-    row of a `hand` link: where another side of the grasp may be the way out."""
-    return grasp_violated(program, x, keyframe) or bool(violated_links(program, x, keyframe) & hand)
-
-
 def grasp_violated(program: Program, x: np.ndarray, keyframe: int) -> bool:
     """Whether a grasp row of `keyframe` is violated at x (by more than CONFLICT_VIOLATION)."""
     over = _over(program, x)

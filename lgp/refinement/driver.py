@@ -19,12 +19,12 @@ from lgp.logic.skeletons import Skeleton
 from lgp.modes.modes import Mode, Switch, fluent_roles
 from lgp.modes.trajectory import Trajectory
 from lgp.problem import Problem
-from lgp.refinement.arm_branches import branch_starts
+from lgp.refinement.arm_branches import branch_starts, joint_box
 from lgp.refinement.blame import (
     CONFLICT_VIOLATION,
     action_violations,
     collision_context,
-    hand_at_fault,
+    grasp_violated,
     violated_links,
 )
 from lgp.refinement.grasp_sides import around_grasp, hold_at, side_starts
@@ -58,8 +58,6 @@ HOMOTOPY_TIME = 1.0
 #: noise [rad or m] on warm starts, and on a failed keyframe program's retries (measured on
 #: tower-5's keyframes: from 0.01 again, 2 of 3 retries stay in the infeasible basin; from 0.1, none)
 WARM_NOISE, RETRY_NOISE = 0.01, 0.1
-#: random restarts stay this fraction of each joint's range away from its limits
-RESTART_SHRINK = 0.1
 #: the attempt number (skeleton_rng) whose noise draws the IK starts of other arm branches
 BRANCH_ATTEMPT = 1000
 #: IPOPT iterations of a keyframe run from another side of a grasp or another arm branch: a start
@@ -258,6 +256,7 @@ class _KeyframeRuns:
         self.best: tuple[Program, NlpResult] | None = None
         self.hit: LimitHit | None = None
         self.stopped_at = np.zeros(0)  # the start of the run a limit stopped
+        self._blamed: tuple[NlpResult, int] | None = None  # `_blame` of that run
 
     def attempt(self, x0: np.ndarray, hessian: str, other: bool = False) -> bool:
         """Solve from x0; True if the runs are settled (feasible, stopped by a limit, a
@@ -287,10 +286,18 @@ class _KeyframeRuns:
         refusal), else None."""
         if self.best is None or self.hit is not None or not len(self.skeleton):
             return None
-        prog, res = self.best
+        res = self.best[1]
         if res.success or res.status in STOPPED or res.status.startswith("structurally"):
             return None
-        return int(np.argmax(action_violations(prog, res.x))) + 1
+        return self._blame() + 1
+
+    def _blame(self) -> int:
+        """The action the best (failed) run violates most, evaluated once per best run."""
+        assert self.best is not None
+        prog, res = self.best
+        if self._blamed is None or self._blamed[0] is not res:
+            self._blamed = (res, int(np.argmax(action_violations(prog, res.x))))
+        return self._blamed[1]
 
     def other_starts(self, k: int) -> list[np.ndarray]:
         """Starts from the best run, blamed at keyframe k: its grasp turned to its other sides
@@ -300,29 +307,18 @@ class _KeyframeRuns:
         prog, res = self.best
         world, q = self.problem.world, prog.q_of(res.x)
         hold = hold_at(self.switches, self.modes, k)
+        links = violated_links(prog, res.x, k)
         out = []
-        if hold is not None and hand_at_fault(prog, res.x, k, world.hand(hold.robot)):
+        if hold is not None and (grasp_violated(prog, res.x, k) or links & world.hand(hold.robot)):
             out += side_starts(world, hold, q, decode(prog, res.x, self.modes).frames)
-        arms = sorted({link[1] for link in violated_links(prog, res.x, k) if link not in world.hand(link[1])})
+        arms = sorted({link[1] for link in links if link not in world.hand(link[1])})
         rng = skeleton_rng(self.skeleton, self.options.seed, BRANCH_ATTEMPT)
         for robot in arms:
             out += branch_starts(world, robot, q, k, rng)
-        return [start.ravel() for start in out if self._clearer(prog, res.x, start.ravel(), k)]
-
-    @staticmethod
-    def _clearer(prog: Program, failed: np.ndarray, start: np.ndarray, k: int) -> bool:
-        """Whether a start collides less deeply at keyframe k than the failed run did (its worst
-        distance row there short of its margin by less): else it starts where the failed run
-        gave up, or worse (measured: panda_ceiling's other arm branches all hit the ceiling)."""
-        cands = prog.candidates
-        if cands is None or not cands.margins.size:
-            return True
-        checks, point = prog.layout.check_points(), prog.layout.keyframe(k)
-        at_k = np.array([checks[c].index == point for _, _, c in cands.keys])
-        if not at_k.any():
-            return True
-        short = [float((cands.margins - cands.distances(x))[at_k].max()) for x in (failed, start)]
-        return short[1] < max(short[0], CONFLICT_VIOLATION)
+        if not out:
+            return []
+        bar = max(_depth_at(prog, res.x, k), CONFLICT_VIOLATION)  # the failed run's depth there
+        return [start.ravel() for start in out if _depth_at(prog, start.ravel(), k) < bar]
 
     def bound(self, q0: np.ndarray, t0: float) -> KeyframeBound:
         """The keyframe bound of the best run; an infeasible one blames an action and, if it
@@ -335,7 +331,7 @@ class _KeyframeRuns:
         frames = decode(prog, res.x, self.modes).frames if res.success else {}
         bound = KeyframeBound(self.skeleton, res, prog.q_of(res.x), 0.0, named=self.named, frames=frames)
         if not res.success and len(self.skeleton) and res.status not in STOPPED:  # a limit blames nothing
-            bound.blame = int(np.argmax(action_violations(prog, res.x)))
+            bound.blame = self._blame()
             if bound.blame == len(self.skeleton) - 1:  # else the last action is not the (only) culprit
                 bound.context = self._context(prog, res)
         bound.time_s = time.perf_counter() - t0
@@ -354,6 +350,19 @@ class _KeyframeRuns:
         frames = {b: f[k] for b, f in decode(prog, res.x, self.modes).frames.items()}
         q = prog.q_of(res.x)[k, self.problem.world.q_slices[hold.robot]]
         return around_grasp(self.problem.world, hold, q, frames, self.problem.scene.options.margin)
+
+
+def _depth_at(prog: Program, x: np.ndarray, k: int) -> float:
+    """How far [m] x's worst distance row at keyframe k is short of its margin (−inf: none
+    there). A start is solved only if it collides there less deeply than the failed run did
+    (`_KeyframeRuns.other_starts`): else it starts where the failed run gave up, or worse
+    (measured: panda_ceiling's other arm branches all hit the ceiling)."""
+    cands = prog.candidates
+    if cands is None or not cands.margins.size:
+        return -np.inf
+    checks, point = prog.layout.check_points(), prog.layout.keyframe(k)
+    at_k = np.array([checks[c].index == point for _, _, c in cands.keys])
+    return float((cands.margins - cands.distances(x))[at_k].max()) if at_k.any() else -np.inf
 
 
 def refined_path(problem: Problem, bound: KeyframeBound, options: RefineOptions,
@@ -645,12 +654,9 @@ def _interpolate(keys: np.ndarray, steps: int) -> np.ndarray:
 
 
 def _restart(world: World, x: np.ndarray, rng: np.random.Generator) -> np.ndarray:
-    """q_0 kept, every later point uniform in the joint box shrunk by RESTART_SHRINK from its
-    limits (infinite limits: the start ± π)."""
-    lo, hi = world.limits()
-    q_start = world.q_start()
-    lo, hi = np.where(np.isfinite(lo), lo, q_start - np.pi), np.where(np.isfinite(hi), hi, q_start + np.pi)
-    mid, half = (lo + hi) / 2, (hi - lo) / 2 * (1 - RESTART_SHRINK)
+    """q_0 kept, every later point uniform in the joint box shrunk from its limits
+    (lgp.refinement.arm_branches.joint_box; infinite limits: the start ± π)."""
+    mid, half = joint_box(*world.limits(), world.q_start())
     points = x.size // world.nq
     out = rng.uniform(mid - half, mid + half, size=(points, world.nq))
     out[0] = x[: world.nq]

@@ -49,11 +49,7 @@ class PrefixBounds:
         """The bound of skeleton (a prefix or complete), solved on first request only."""
         key = skeleton.actions
         if key not in self.cache:
-            self.report("keyframes", str(skeleton))
-            self.refined[key] += 1
-            bound = keyframe_bound(self.problem, skeleton, self.options, self._warm_start(key), self.deadline)
-            self.cache[key] = bound
-            self.trace.append((key, bound.feasible))
+            bound = self.cache[key] = self._solve(skeleton)
             if not bound.feasible and not bound.stopped:
                 self.pruned.add(key)
                 self._learn(skeleton, bound)
@@ -65,14 +61,20 @@ class PrefixBounds:
         rest): the prefix may have been solved from a start the skeleton's program never saw (a
         grasp's other side, another arm branch: lgp.refinement.grasp_sides, arm_branches).
         Feasible, it replaces the failed bound and the skeleton is no longer pruned."""
+        bound = self._solve(skeleton)
+        if bound.feasible:
+            self.cache[skeleton.actions] = bound
+            self.pruned.discard(skeleton.actions)
+        return bound
+
+    def _solve(self, skeleton: Skeleton) -> KeyframeBound:
+        """Solve the keyframe program of skeleton from the longest feasible cached prefix,
+        reported, counted and traced (not cached)."""
         key = skeleton.actions
         self.report("keyframes", str(skeleton))
         self.refined[key] += 1
         bound = keyframe_bound(self.problem, skeleton, self.options, self._warm_start(key), self.deadline)
         self.trace.append((key, bound.feasible))
-        if bound.feasible:
-            self.cache[key] = bound
-            self.pruned.discard(key)
         return bound
 
     def _learn(self, skeleton: Skeleton, bound: KeyframeBound) -> None:

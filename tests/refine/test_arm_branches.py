@@ -90,5 +90,8 @@ def test_a_start_no_clearer_than_the_failed_run_is_not_solved(elbow, monkeypatch
     q = prog.q_of(res.x)
     left = q.copy()
     left[1] = [0.6877, -1.4993]
-    assert driver._KeyframeRuns._clearer(prog, res.x, left.ravel(), 1)
-    assert not driver._KeyframeRuns._clearer(prog, res.x, res.x, 1)
+    from lgp.refinement.blame import CONFLICT_VIOLATION
+
+    bar = max(driver._depth_at(prog, res.x, 1), CONFLICT_VIOLATION)  # what a start must stay under
+    assert driver._depth_at(prog, left.ravel(), 1) < bar
+    assert not driver._depth_at(prog, res.x, 1) < bar
