@@ -6,7 +6,7 @@ A problem folder holds `problem.pddl` and `scene.yaml`; the domain (`domain.pddl
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import cached_property
 from pathlib import Path
 
@@ -69,6 +69,19 @@ class Problem:
         return Tolerances(margin=self.scene.options.margin, stack=self.refinement.stack_tolerance,
                           configuration=self.refinement.configuration_tolerance)
 
+    def parked(self, names: frozenset[str] | set[str]) -> Problem:
+        """This problem with the objects `names` put out of everyone's reach (PARKED m away, apart
+        from each other), robots and shapes shared: what a conflict is checked in when it must
+        hold wherever those objects were put (lgp.search.bounds)."""
+        far = iter(range(len(names)))
+        objects = tuple(replace(b, pose=_parked_pose(next(far))) if b.name in names else b
+                        for b in self.scene.objects)
+        scene = replace(self.scene, objects=objects)
+        problem = replace(self, scene=scene)
+        world = self.world
+        problem.__dict__["world"] = World(scene, world.robots, dict(world.shapes), dict(world.q_slices))
+        return problem
+
     def goal_reachable(self) -> bool:
         from lgp.logic.skeletons import goal_reachable
 
@@ -81,6 +94,15 @@ class Problem:
         m0 = initial_mode(self.refinement, self.task.init, [b.name for b in self.scene.objects])
         at = keyframe_configurations(self.refinement, skeleton.states, robot)  # s_k's at(r, c) fluents
         return switches, mode_sequence(m0, switches, at)
+
+
+PARKED = 100.0  # [m] where Problem.parked puts objects (and as far from each other)
+
+
+def _parked_pose(i: int) -> np.ndarray:
+    pose = np.eye(4)
+    pose[:3, 3] = (PARKED * (1 + i), PARKED, PARKED)
+    return pose
 
 
 def resolve_problem(path: str | Path) -> tuple[Path, bool]:

@@ -251,7 +251,7 @@ def _record(out: SearchOutcome, sol: Solution, t0: float, action_cost_weight: fl
 
 
 def _finish(stats: SearchStats, frontier: Frontier, bounds: PrefixBounds) -> None:
-    stats.keyframe_programs = sum(bounds.refined.values())
+    stats.keyframe_programs = sum(bounds.refined.values()) + bounds.apart_checks
     stats.pruned = len(bounds.pruned)
     stats.conflicts = sum(map(len, bounds.conflicts.values()))
     stats.dropped = frontier.dropped

@@ -10,6 +10,12 @@ where the scene put them; lgp.refinement.blame.collision_context), any other pre
 with a while those bodies have still not moved fails the same way: it is pruned without a
 solve (place(b1, spot) while b5 still stands on the spot, after any moves of other boxes;
 pick(t) while the boxes its fingers hit on every side still stand around it).
+
+A context that holds bodies an earlier action of the prefix moved (a neighbour of t picked and
+put down again beside it) is kept without them only once it is checked: the prefix without the
+actions that moved them, in the scene with them parked out of reach (Problem.parked), fails at
+its last action too. Bodies out of the way only make an action easier, so the action fails
+wherever they are put while the rest of the context has not moved.
 """
 
 from __future__ import annotations
@@ -21,7 +27,7 @@ from dataclasses import replace
 import numpy as np
 
 from lgp.logic.skeletons import Skeleton
-from lgp.logic.strips import Action
+from lgp.logic.strips import Action, states_along
 from lgp.modes.modes import ground_switch
 from lgp.problem import Problem
 from lgp.refinement.driver import KeyframeBound, keyframe_bound
@@ -44,6 +50,8 @@ class PrefixBounds:
         self.trace: list[tuple[Prefix, bool]] = []  # every keyframe program solved: prefix, feasible
         self.conflicts: dict[Action, list[frozenset[str]]] = {}  # action -> bodies that must not have moved
         self._object: dict[Action, str | None] = {}
+        self.apart_checks = 0  # keyframe programs solved by fails_apart (not traced: another scene)
+        self._apart: dict[tuple[Prefix, frozenset[str]], bool] = {}  # checked without moved bodies: fails
 
     def keyframes(self, skeleton: Skeleton) -> KeyframeBound:
         """The bound of skeleton (a prefix or complete), solved on first request only."""
@@ -96,9 +104,35 @@ class PrefixBounds:
             context = frozenset((bound.context & movable) | resting) - {last.object}
         else:  # a grasp: the object must not have moved either
             context = frozenset(bound.context & movable) | {last.object}
-        if not context or context & self.moved(key[:-1]):
-            return
-        self.conflicts.setdefault(key[-1], []).append(context)
+        away = context & self.moved(key[:-1])
+        if away and self.fails_apart(key, away):
+            context -= away
+        if context and not context & self.moved(key[:-1]):
+            self.conflicts.setdefault(key[-1], []).append(context)
+
+    def fails_apart(self, key: Prefix, away: frozenset[str]) -> bool:
+        """Whether the prefix `key` still fails at its last action without the actions that move
+        the objects `away` and with those objects parked out of reach (checked once per pair);
+        False where that prefix cannot be formed: an object away is the last action's, or a
+        support or argument of a kept action, or the kept actions are no plan from s_0."""
+        kept = tuple(a for a in key if self.moved_by(a) not in away)
+        if not kept or kept[-1] != key[-1]:
+            return False
+        if (kept, away) not in self._apart:
+            self._apart[kept, away] = self._check_apart(kept, away)
+        return self._apart[kept, away]
+
+    def _check_apart(self, kept: Prefix, away: frozenset[str]) -> bool:
+        if any(away & set(a.args) for a in kept):
+            return False
+        try:
+            skeleton = Skeleton(kept, states_along(self.problem.task.init, kept))
+        except ValueError:
+            return False
+        self.report("keyframes", f"{skeleton} (without {', '.join(sorted(away))})")
+        bound = keyframe_bound(self.problem.parked(away), skeleton, self.options, None, self.deadline)
+        self.apart_checks += 1
+        return not bound.feasible and not bound.stopped and bound.blame == len(kept) - 1
 
     def moved_by(self, action: Action) -> str | None:
         """The object an action's mode switch moves (None: it switches nothing)."""

@@ -14,6 +14,7 @@ import pytest
 
 import lgp
 from lgp.logic.skeletons import Skeleton, skeletons
+from lgp.logic.strips import states_along
 from lgp.search.bounds import PrefixBounds
 
 
@@ -78,3 +79,59 @@ def test_around_a_grasp_are_the_boxes_next_to_it_not_those_a_hand_width_away() -
     away["n1"][:3, 3] += [0.0, 0.2, 0.0]
     assert around_grasp(problem.world, hold, q, away, 0.01) == {"n2", "n3", "n4", "table"}
     assert frames["t"][:3, 3] == pytest.approx(scene["t"][:3, 3], abs=1e-6)  # t where the scene put it
+
+
+def _clutter_actions(problem, *texts: str):  # type: ignore[no-untyped-def]
+    from lgp.logic.skeletons import task_action
+
+    return tuple(task_action(problem.task, t) for t in texts)
+
+
+def test_a_conflict_with_a_moved_neighbour_is_kept_without_it_once_checked() -> None:
+    """n1 picked and put down again beside t: pick(t) fails with n1 in its context. Without n1
+    at all (parked out of reach) pick(t) still fails, n2, n3, n4 around it: the conflict is
+    {t, n2, n3, n4}, which prunes every other move of n1 first, unsolved, and not a move of n3."""
+    problem = lgp.load("models/panda_clutter")
+    bounds = PrefixBounds(problem, lgp.SolveOptions(), time.perf_counter() + 60)
+    pick_n1, place_n1, pick_t, stack_n1, pick_n3, place_n3 = _clutter_actions(
+        problem, "pick panda n1 table", "place panda n1 table", "pick panda t table", "stack panda n1 n2",
+        "pick panda n3 table", "place panda n3 table")
+    key = (pick_n1, place_n1, pick_t)
+    bound = bounds.keyframes(Skeleton(key, states_along(problem.task.init, key)))
+    assert not bound.feasible and bound.blame == 2
+    assert frozenset({"t", "n2", "n3", "n4"}) in bounds.conflicts[pick_t]
+    assert bounds.conflicted((pick_n1, stack_n1, pick_t)) == (pick_n1, stack_n1, pick_t)
+    assert bounds.conflicted((pick_n1, place_n1, pick_n3, place_n3, pick_t)) is None
+
+
+def test_without_the_moved_bodies_that_were_in_the_way_nothing_is_kept() -> None:
+    """The check is physical, not a rule: without n1 and n2 (one axis free) pick(t) is feasible,
+    so a context holding them is never cut down to the rest; without n1 and n3 (a corner) it is
+    not. A prefix that cannot be formed without them (n2 stacked onto n1) is no check at all."""
+    problem = lgp.load("models/panda_clutter")
+    bounds = PrefixBounds(problem, lgp.SolveOptions(), time.perf_counter() + 60)
+    p1, l1, p2, l2, p3, l3, pt, s21 = _clutter_actions(
+        problem, "pick panda n1 table", "place panda n1 table", "pick panda n2 table", "place panda n2 table",
+        "pick panda n3 table", "place panda n3 table", "pick panda t table", "stack panda n2 n1")
+    assert not bounds.fails_apart((p1, l1, p2, l2, pt), frozenset({"n1", "n2"}))
+    assert bounds.fails_apart((p1, l1, p3, l3, pt), frozenset({"n1", "n3"}))
+    checks = bounds.apart_checks
+    assert not bounds.fails_apart((p1, l1, p2, s21, pt), frozenset({"n1"}))  # stack(n2, n1) needs n1
+    assert not bounds.fails_apart((p1, l1, pt), frozenset({"t"}))  # the last action's own object
+    assert bounds.apart_checks == checks == 2
+
+
+def test_parked_objects_are_out_of_reach_and_the_rest_unchanged() -> None:
+    import numpy as np
+
+    from lgp.problem.problem import PARKED
+
+    problem = lgp.load("models/panda_clutter")
+    parked = problem.parked({"n1", "n3"})
+    poses = {b.name: b.pose for b in parked.scene.objects}
+    before = {b.name: b.pose for b in problem.scene.objects}
+    assert poses["n1"][2, 3] >= PARKED and poses["n3"][2, 3] >= PARKED
+    assert np.linalg.norm(poses["n1"][:3, 3] - poses["n3"][:3, 3]) >= PARKED
+    assert all(np.array_equal(poses[b], before[b]) for b in ("t", "n2", "n4"))
+    assert before["n1"][2, 3] < 1  # the problem itself is untouched
+    assert parked.world.robots is problem.world.robots and parked.world.scene is parked.scene
