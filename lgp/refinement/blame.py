@@ -107,13 +107,13 @@ def grasp_violated(program: Program, x: np.ndarray, keyframe: int) -> bool:
     return False
 
 
-def violated_links(program: Program, x: np.ndarray, keyframe: int) -> set:
-    """The robot links (("link", robot, i)) of the distance rows violated at `keyframe` (by more
-    than CONFLICT_VIOLATION) at x."""
+def violated_bodies(program: Program, x: np.ndarray, keyframe: int) -> set:
+    """The bodies (("link", robot, i), ("object", name), ("obstacle", name)) of the distance
+    rows violated at `keyframe` (by more than CONFLICT_VIOLATION) at x."""
     cands = program.candidates
     if cands is None or not cands.margins.size:
         return set()
     short = cands.margins - cands.distances(x)
     checks, point = program.layout.check_points(), program.layout.keyframe(keyframe)
     return {r for (a, b, c), v in zip(cands.keys, short)
-            if v > CONFLICT_VIOLATION and checks[c].index == point for r in (a, b) if r[0] == "link"}
+            if v > CONFLICT_VIOLATION and checks[c].index == point for r in (a, b)}

@@ -25,13 +25,14 @@ from lgp.refinement.blame import (
     action_violations,
     collision_context,
     grasp_violated,
-    violated_links,
+    violated_bodies,
 )
-from lgp.refinement.grasp_sides import around_grasp, hold_at, side_starts
+from lgp.refinement.grasp_sides import Hold, around_grasp, hold_at, side_starts
 from lgp.refinement.layout import Layout
 from lgp.refinement.named_rows import NamedRows
 from lgp.refinement.nlp import MEMORY_CAP, NlpResult
 from lgp.refinement.options import RefineOptions, path_hessian
+from lgp.refinement.placements import placement_starts, release_starts
 from lgp.refinement.program import (
     ACTIVE_WINDOW,
     Program,
@@ -51,6 +52,10 @@ STOPPED = OUT_OF_TIME + (MEMORY_CAP,)
 REPAIR_SUBSTEPS = 3
 #: densifications of a path that fails only between its check points (lgp.refinement.layout)
 REPAIR_ROUNDS = 4
+#: a segmented path (lgp.refinement.segments) of fewer actions that ends infeasible is solved
+#: again as one program, its keyframes free. Measured on panda_clutter's skeleton (6 actions,
+#: seeds 0-5): segmented alone 1/6 certified, its set-downs 1 mm short of their margin
+JOINT_AGAIN = 8
 #: cuts a densification round adds check points around
 MAX_CUTS = 24
 #: the most a segment's motion planner may take [s]
@@ -301,16 +306,20 @@ class _KeyframeRuns:
 
     def other_starts(self, k: int) -> list[np.ndarray]:
         """Starts from the best run, blamed at keyframe k: its grasp turned to its other sides
-        where it fails at the hand (lgp.refinement.grasp_sides), the arm in other branches
+        where it fails at the hand (lgp.refinement.grasp_sides), objects the skeleton put down
+        in the way put down further off (lgp.refinement.placements), the arm in other branches
         where another link of the robot collides (lgp.refinement.arm_branches)."""
         assert self.best is not None
         prog, res = self.best
         world, q = self.problem.world, prog.q_of(res.x)
         hold = hold_at(self.switches, self.modes, k)
-        links = violated_links(prog, res.x, k)
+        bodies = violated_bodies(prog, res.x, k)
+        links = {b for b in bodies if b[0] == "link"}
         out = []
         if hold is not None and (grasp_violated(prog, res.x, k) or links & world.hand(hold.robot)):
             out += side_starts(world, hold, q, decode(prog, res.x, self.modes).frames)
+        for start in [q] + out:  # from the failed run and from each other side: what is in the way there
+            out += self._put_further(prog, start, k, hold)
         arms = sorted({link[1] for link in links if link not in world.hand(link[1])})
         rng = skeleton_rng(self.skeleton, self.options.seed, BRANCH_ATTEMPT)
         for robot in arms:
@@ -319,6 +328,25 @@ class _KeyframeRuns:
             return []
         bar = max(_depth_at(prog, res.x, k), CONFLICT_VIOLATION)  # the failed run's depth there
         return [start.ravel() for start in out if _depth_at(prog, start.ravel(), k) < bar]
+
+    def _put_further(self, prog: Program, q: np.ndarray, k: int, hold: Hold | None) -> list[np.ndarray]:
+        """Starts from keyframes q with the objects the skeleton put down that collide at
+        keyframe k (but the one held there) put down further off, and, if k is a release that
+        collides with objects or obstacles, its own object put down further from them
+        (lgp.refinement.placements)."""
+        x, world, sw = q.ravel(), self.problem.world, self.switches[k - 1]
+        bodies = violated_bodies(prog, x, k)
+        in_way = sorted({b[1] for b in bodies if b[0] == "object"} - {hold.object if hold else ""})
+        if not in_way and not (sw is not None and sw.kind == "release" and bodies):
+            return []
+        frames = decode(prog, x, self.modes).frames
+        out = placement_starts(world, self.switches, q, frames, k, in_way)
+        hit = [frames[b[1]][k] if b[0] == "object" else world.scene.body(b[1]).pose
+               for b in bodies if b[0] != "link" and b[1] != getattr(sw, "object", None)]
+        if sw is not None and sw.kind == "release" and hit:  # its own object, put down further off
+            centre = np.mean([np.asarray(pose, dtype=float)[:2, 3] for pose in hit], axis=0)
+            out += release_starts(world, self.switches, q, k, centre, frames[sw.object][k][:2, 3])
+        return out
 
     def bound(self, q0: np.ndarray, t0: float) -> KeyframeBound:
         """The keyframe bound of the best run; an infeasible one blames an action and, if it
@@ -432,7 +460,14 @@ def _path_solution(problem: Problem, bound: KeyframeBound, options: RefineOption
         rows, x0 = _keyframes_held(problem, bound, layout, x0)
         sol, stage = _path(problem, replace(sol, stages=dict(sol.stages)), layout, x0, options, deadline, t1,
                            "path_held", rows), "path_held"
+    elif sol.status == "infeasible" and len(skeleton) < JOINT_AGAIN and "path" in sol.stages:
+        # held keyframes the path cannot leave (a set-down 1 mm short of its margin): one
+        # program from where the segments got to, its keyframes free
+        rows, x0 = _path_rows(problem, bound, layout, held=False), sol.stages["path"].x
+        sol, stage = _path(problem, replace(sol, stages=dict(sol.stages)), layout, x0, options, deadline, t1,
+                           "path_joint", rows), "path_joint"
     before: tuple[float, tuple[float, ...]] = (np.inf, ())
+    joint = rows.segments is None
     for r in range(REPAIR_ROUNDS):
         cuts = _corner_cuts(sol)
         depth = sol.certificate.failures()[0].depth if cuts else 0.0  # type: ignore[union-attr]
@@ -442,6 +477,8 @@ def _path_solution(problem: Problem, bound: KeyframeBound, options: RefineOption
         before = (depth, cuts)
         if r == 0:  # measured: the cuts' own points too take gantry_tight from 2 rounds to 1 (708 -> 496 ms)
             layout = replace(layout, substeps=(opts.substeps + 1) * REPAIR_SUBSTEPS - 1)
+            if joint:  # the cut segments alone, the keyframes held where the joint program put them
+                rows = _path_rows(problem, bound, layout, held=True)
         layout = replace(layout, extra=tuple(sorted(set(layout.extra) | _around(cuts, layout))))
         x, stage = sol.stages[stage].x, "path_dense" if r == 0 else f"path_dense_{r + 1}"
         which = sorted({min(int(t // opts.steps), len(skeleton) - 1) for t in cuts})  # the segments cut
@@ -450,7 +487,7 @@ def _path_solution(problem: Problem, bound: KeyframeBound, options: RefineOption
         if repaired.status == "infeasible" and r == 0:
             # stuck where it cut through: from the warm start instead, with the keyframes held
             stage = "path_dense_from_start"
-            if rows.segments is None:
+            if joint:
                 rows, x0 = _keyframes_held(problem, bound, layout, x0)
                 which = list(range(len(skeleton)))
             x_from = _restarted(x, x0, which, opts.steps, world.nq)
@@ -497,7 +534,7 @@ def homotopy_start(problem: Problem, bound: KeyframeBound, start: np.ndarray, se
 
 
 #: the path stages solved from a warm start (the others start from a solution)
-FROM_WARM_START = ("path", "path_held", "path_dense_from_start")
+FROM_WARM_START = ("path", "path_held", "path_joint", "path_dense_from_start")
 #: where [fraction of a step] more check points sit on the step into a pre-grasp point and the
 #: step out of a post-release point: the hand comes closest to the object there, often from far
 #: (measured: under panda_ceiling's low slab the hand swooped from 33 cm to 1.5 cm above b1 in

@@ -108,7 +108,10 @@ def around_grasp(world: World, hold: Hold, q: np.ndarray, frames: dict[str, np.n
                  margin: float) -> frozenset[str]:
     """The objects and obstacles the hand of `hold` could touch on any side of its grasp at a
     keyframe: those whose bounding ball comes within `margin` of the ring any of the hand's
-    bounding balls (`hand_balls`) sweeps as the hand turns about the object's vertical axis.
+    bounding balls (`hand_balls`) sweeps as the hand turns about the object's vertical axis,
+    the hand where q puts it and moved (not turned) so that its gripper frame is at the
+    object's origin: a failed run may have left the hand off the object (measured: 5 cm off
+    t, the ring missed the boxes beside t, and the conflict kept t alone).
     q: the robot's joint values there; frames: every object's pose there (4, 4)."""
     pose = frames[hold.object]
     axis, origin = pose[:3, 2], pose[:3, 3]
@@ -117,7 +120,9 @@ def around_grasp(world: World, hold: Hold, q: np.ndarray, frames: dict[str, np.n
         h = float((p - origin) @ axis)
         return float(np.linalg.norm(p - origin - h * axis)), h
 
-    rings = [(*cylindrical(c), r) for c, r in hand_balls(world, hold.robot, q)]
+    balls = hand_balls(world, hold.robot, q)
+    onto = origin - gripper_pose(world.robots[hold.robot], q).translation  # the failed run's hand may be off
+    rings = [(*cylindrical(c + d), r) for c, r in balls for d in (np.zeros(3), onto)]
     bodies = [(b, frames[b.name][:3, 3]) for b in world.scene.objects if b.name != hold.object]
     bodies += [(b, np.asarray(b.pose, dtype=float)[:3, 3]) for b in world.scene.obstacles]
     near = set()

@@ -34,8 +34,11 @@ from lgp.refinement.stage import Part, solve_stage
 #: skeletons of at least this many actions have their path solved segment by segment. Measured
 #: (`lgp solve P --seed S`, seeds 0-3, median time to the first certified solution):
 #: panda_tower5 (10 actions) 3.9 s segmented, 54 s as one program; panda_tower3 (6 actions)
-#: 2.5 s segmented, 1.1 s as one
-SEGMENTED_ACTIONS = 8
+#: 2.5 s segmented, 1.1 s as one. Lowered from 8 to 6 when panda_clutter came (`lgp.solve`, budget
+#: 60 s, seeds 0-9): its 6-action paths, one program, went through the boxes 1.5 cm around and
+#: ground through the rounds (6/10 certified); segmented, 10/10, median 21 s. Over seeds 0-4 of
+#: every other bundled problem, medians moved within ±15 % (panda_tower3 1.19 -> 1.29 s)
+SEGMENTED_ACTIONS = 6
 
 
 def segmented(actions: int, steps: int) -> bool:
@@ -77,6 +80,7 @@ def solve_segments(world: World, layout: Layout, modes: list[Mode], switches: li
     initial = candidates(world, layout, modes, switches, window)
     parts = segment_parts(layout, initial)
     x, iterations, worst = np.asarray(x0, dtype=float).copy(), 0, (0.0, "")
+    history: dict[str, list[float]] = {}
     prog: Program | None = None
     res: NlpResult | None = None
     for j in which if which is not None else range(layout.actions):
@@ -87,15 +91,19 @@ def solve_segments(world: World, layout: Layout, modes: list[Mode], switches: li
         iterations += res.iterations
         worst = max(worst, (res.violation, res.worst))
         x = res.x
+        for key, values in res.history.items():
+            history.setdefault(key, []).extend(values)
         if not res.success:
-            return prog, _total(res, iterations, worst, x, t0), j
+            return prog, _total(res, iterations, worst, x, t0, history), j
     if prog is None or res is None:  # nothing to solve: every segment is a single step
         raise ValueError("solve_segments: no segment has an inner point")
-    return prog, _total(res, iterations, worst, x, t0), None
+    return prog, _total(res, iterations, worst, x, t0, history), None
 
 
-def _total(last: NlpResult, iterations: int, worst: tuple[float, str], x: np.ndarray, t0: float) -> NlpResult:
+def _total(last: NlpResult, iterations: int, worst: tuple[float, str], x: np.ndarray, t0: float,
+           history: dict[str, list[float]]) -> NlpResult:
     """The path's result from its segments': the last one's status and cost (the cost of the
-    whole x: the held points are part of the objective)."""
+    whole x: the held points are part of the objective); the segments' IPOPT histories, one
+    after the other."""
     return NlpResult(last.success, last.status, iterations, last.cost, worst[0], worst[1] if not last.success
-                     else "", time.perf_counter() - t0, x, {})
+                     else "", time.perf_counter() - t0, x, history)

@@ -255,6 +255,8 @@ def test_a_segmented_path_keeps_the_keyframe_programs_keyframes(loaded) -> None:
     assert calls and calls[0][1] is None  # the path stage solved every segment
     traj = best.trajectory
     np.testing.assert_array_equal(traj.q[traj.keyframes], _bound(problem, skeleton).q)  # exactly: held
+    history = best.stages["path"].history  # the segments' IPOPT records, one after the other
+    assert len(history["inf_pr"]) == len(history["obj"]) >= best.stages["path"].iterations
 
 
 def test_a_short_skeleton_is_one_program_that_may_move_its_keyframes(loaded) -> None:  # type: ignore[no-untyped-def]
@@ -410,3 +412,51 @@ def test_a_fresh_stage_that_went_through_bodies_is_solved_again_from_its_warm_st
                          if key[:2] in pairs and tower.parts[2].rows[i])  # every row of those pairs
     np.testing.assert_array_equal(runs[1][0].x[np.repeat(~tower.parts[2].free, tower.world.nq)],
                                   warm[np.repeat(~tower.parts[2].free, tower.world.nq)])
+
+
+def test_a_joint_path_cut_between_check_points_is_repaired_in_its_cut_segments_alone(loaded) -> None:  # type: ignore[no-untyped-def]
+    """gantry_dual's joint path cuts a corner between its check points (the certificate finds
+    it); the repair solves, with the keyframes held where the joint program put them, only the
+    segments that were cut, densified: the keyframes and the other segments stay bitwise."""
+    problem = loaded("gantry_dual")
+    skeleton = lgp.read_skeleton("skeletons/gantry_dual.yaml", problem)
+    assert not segmented(len(skeleton), problem.scene.options.steps)
+    result, calls = _solve_spied(problem, skeleton)
+    best = result.best
+    assert result.status == "solved" and "path_dense" in best.stages, list(best.stages)
+    assert best.certificate is not None and best.certificate.ok
+    assert calls and all(which is not None for _, which in calls)  # only the cut segments
+    cut = set(calls[0][1])
+    steps, nq = problem.scene.options.steps, problem.world.nq
+    joint = best.stages["path"].x.reshape(-1, nq)
+    repaired = best.trajectory.q
+    np.testing.assert_array_equal(repaired[::steps], joint[::steps])  # the keyframes: held
+    for j in set(range(len(skeleton))) - cut:
+        span = slice(j * steps, (j + 1) * steps + 1)
+        np.testing.assert_array_equal(repaired[span], joint[span])
+    assert np.abs(repaired - joint).max() > 1e-6  # the cut segments moved
+
+
+def test_a_segmented_path_that_fails_is_solved_again_as_one_program(
+        loaded, monkeypatch: pytest.MonkeyPatch) -> None:  # type: ignore[no-untyped-def]
+    """panda_tower3 (6 actions) is segmented; when its held keyframes leave the path no way
+    (here made to: the segments' result replaced by IPOPT's local-infeasibility verdict), a
+    skeleton shorter than JOINT_AGAIN is solved again as one program, its keyframes free."""
+    problem = loaded("panda_tower3")
+    skeleton = lgp.read_skeleton("skeletons/panda_tower3.yaml", problem)
+    assert segmented(len(skeleton), problem.scene.options.steps) and len(skeleton) < driver.JOINT_AGAIN
+    real, failed = driver.solve_segments, []
+
+    def failing(*args: Any, **kw: Any) -> Any:  # the first segmented run only
+        prog, res, j = real(*args, **kw)
+        if failed:
+            return prog, res, j
+        failed.append(True)
+        return prog, replace(res, success=False, status="Infeasible_Problem_Detected", violation=0.03), 0
+
+    monkeypatch.setattr(driver, "solve_segments", failing)
+    result = lgp.solve(problem, lgp.SolveOptions(), skeleton=skeleton)
+    assert result.status == "solved", result.reason
+    best = result.best
+    assert best.stages["path"].status == "Infeasible_Problem_Detected" and best.stages["path_joint"].success
+    assert best.certificate is not None and best.certificate.ok, best.certificate.summary()

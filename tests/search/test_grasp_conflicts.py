@@ -79,6 +79,15 @@ def test_around_a_grasp_are_the_boxes_next_to_it_not_those_a_hand_width_away() -
     away["n1"][:3, 3] += [0.0, 0.2, 0.0]
     assert around_grasp(problem.world, hold, q, away, 0.01) == {"n2", "n3", "n4", "table"}
     assert frames["t"][:3, 3] == pytest.approx(scene["t"][:3, 3], abs=1e-6)  # t where the scene put it
+    # a failed run may leave the hand off t (here: 8 cm above): the boxes beside t are still around it
+    import pinocchio as pin
+
+    from lgp.geometry.inverse_kinematics import gripper_pose, solve_ik
+
+    robot = problem.world.robots["panda"]
+    above = solve_ik(robot, q, pin.SE3(np.eye(3), np.array([0.0, 0.0, 0.08])) * gripper_pose(robot, q))
+    assert above.reached
+    assert {"n1", "n2", "n3", "n4"} <= around_grasp(problem.world, hold, above.q, scene, 0.01)
 
 
 def _clutter_actions(problem, *texts: str):  # type: ignore[no-untyped-def]
