@@ -20,11 +20,11 @@ from lgp.problem import Problem
 from lgp.refinement.driver import (
     Solution,
     check_start,
-    decode,
     floating_goal,
     refine,
     refine_within,
 )
+from lgp.refinement.runs import decode
 from lgp.refinement.stage import limits_of
 from lgp.resources import active
 from lgp.search.anytime import SearchOutcome, stage_limit, tree_search

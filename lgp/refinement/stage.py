@@ -37,7 +37,7 @@ ROUNDS = 2
 THROUGH = 0.01
 #: the Hessian a path run that stopped unconverged and infeasible is solved once more with, from
 #: where it stopped (`solve_stage(recover=True)`), and a failed keyframe program's retry
-#: (lgp.refinement.driver.keyframe_bound). The exact-pose Hessians (lgp.refinement.nlp) take each distance
+#: (lgp.refinement.keyframe_stage.keyframe_bound). The exact-pose Hessians (lgp.refinement.nlp) take each distance
 #: as linear in its bodies' poses; where the nearest points jump between corners of facing faces
 #: (a box set down behind a lip) IPOPT's full steps cycle between two iterates 0.14 rad apart to
 #: the iteration limit. L-BFGS learns the curvature from the iterates instead. Measured:

@@ -30,7 +30,7 @@ from lgp.logic.skeletons import Skeleton
 from lgp.logic.strips import Action, states_along
 from lgp.modes.modes import ground_switch
 from lgp.problem import Problem
-from lgp.refinement.driver import KeyframeBound, keyframe_bound
+from lgp.refinement.keyframe_stage import KeyframeBound, keyframe_bound
 from lgp.search.options import SolveOptions
 
 Prefix = tuple[Action, ...]

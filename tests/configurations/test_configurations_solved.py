@@ -69,7 +69,7 @@ def test_a_configuration_the_mode_contradicts_is_refuted_unsolved(loaded) -> Non
     from lgp import RefineOptions
     from lgp.logic.skeletons import Skeleton, task_action
     from lgp.logic.strips import states_along
-    from lgp.refinement.driver import keyframe_bound
+    from lgp.refinement.keyframe_stage import keyframe_bound
 
     problem = loaded("panda_home")
     actions = tuple(task_action(problem.task, a) for a in ("pick(panda,b1,table)", "move(panda,home)"))

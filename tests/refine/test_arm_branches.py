@@ -15,7 +15,7 @@ import lgp
 from lgp.geometry.inverse_kinematics import gripper_pose, solve_ik
 from lgp.refinement import arm_branches
 from lgp.refinement.arm_branches import branch_starts
-from lgp.refinement.driver import keyframe_bound
+from lgp.refinement.keyframe_stage import keyframe_bound
 from lgp.refinement.options import RefineOptions
 
 
@@ -72,17 +72,17 @@ def test_the_search_certifies_it_and_the_outside_recheck_passes() -> None:
 def test_a_start_no_clearer_than_the_failed_run_is_not_solved(elbow, monkeypatch) -> None:  # type: ignore[no-untyped-def]
     """The failed run's keyframe 1 is 40 mm into the pillar: the elbow-left start is clear of
     it and kept, the failed configuration itself (or one deeper in) is dropped unsolved."""
-    from lgp.refinement import driver
+    from lgp.refinement import keyframe_stage
 
     problem, skeleton = elbow
     runs: list = []
-    real = driver.solve_stage
+    real = keyframe_stage.solve_stage
 
     def recorded(*args, **kw):  # type: ignore[no-untyped-def]
         runs.append(real(*args, **kw))
         return runs[-1]
 
-    monkeypatch.setattr(driver, "solve_stage", recorded)
+    monkeypatch.setattr(keyframe_stage, "solve_stage", recorded)
     monkeypatch.setattr(arm_branches, "BRANCH_SAMPLES", 0)
     keyframe_bound(problem, skeleton, RefineOptions())
     prog, res = runs[0]
@@ -92,6 +92,6 @@ def test_a_start_no_clearer_than_the_failed_run_is_not_solved(elbow, monkeypatch
     left[1] = [0.6877, -1.4993]
     from lgp.refinement.blame import CONFLICT_VIOLATION
 
-    bar = max(driver._depth_at(prog, res.x, 1), CONFLICT_VIOLATION)  # what a start must stay under
-    assert driver._depth_at(prog, left.ravel(), 1) < bar
-    assert not driver._depth_at(prog, res.x, 1) < bar
+    bar = max(keyframe_stage._depth_at(prog, res.x, 1), CONFLICT_VIOLATION)  # what a start must stay under
+    assert keyframe_stage._depth_at(prog, left.ravel(), 1) < bar
+    assert not keyframe_stage._depth_at(prog, res.x, 1) < bar

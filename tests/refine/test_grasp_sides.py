@@ -16,8 +16,8 @@ import lgp
 from lgp.geometry.inverse_kinematics import gripper_pose
 from lgp.logic.skeletons import Skeleton
 from lgp.refinement import grasp_sides
-from lgp.refinement.driver import keyframe_bound
 from lgp.refinement.grasp_sides import Hold, hold_at, side_starts
+from lgp.refinement.keyframe_stage import keyframe_bound
 from lgp.refinement.options import RefineOptions
 
 

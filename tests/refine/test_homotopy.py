@@ -17,7 +17,7 @@ from lgp.modes.modes import Mode
 from lgp.refinement.homotopy import SegmentValidity, path_slack, plan_segment, segment_collides
 
 try:  # the refinement stages moved from lgp.search.stages to lgp.refinement.driver
-    from lgp.refinement.driver import keyframe_bound
+    from lgp.refinement.keyframe_stage import keyframe_bound
 except ImportError:  # pragma: no cover
     from lgp.search.stages import keyframe_bound  # type: ignore[no-redef]
 

@@ -14,8 +14,8 @@ import pytest
 import lgp
 from lgp.modes.modes import Mode
 from lgp.refinement.contacts import hand_near
-from lgp.refinement.driver import keyframe_bound
 from lgp.refinement.homotopy import JOINT_EPS, SegmentValidity, path_slack, plan_segment, segment_collides
+from lgp.refinement.keyframe_stage import keyframe_bound
 
 pytest.importorskip("ompl")
 

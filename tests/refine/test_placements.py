@@ -15,7 +15,7 @@ from lgp.geometry.inverse_kinematics import gripper_pose
 from lgp.logic.skeletons import Skeleton, task_action
 from lgp.logic.strips import states_along
 from lgp.refinement import placements
-from lgp.refinement.driver import keyframe_bound
+from lgp.refinement.keyframe_stage import keyframe_bound
 from lgp.refinement.options import RefineOptions
 from lgp.refinement.placements import SHIFTS, placement_starts, release_starts, releases_of
 

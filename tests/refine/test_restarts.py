@@ -6,8 +6,9 @@ from __future__ import annotations
 import numpy as np
 
 import lgp
-from lgp.refinement.driver import _restart, keyframe_bound, skeleton_rng
+from lgp.refinement.keyframe_stage import keyframe_bound, restart
 from lgp.refinement.options import RefineOptions
+from lgp.refinement.runs import skeleton_rng
 
 MODELS = "models"
 
@@ -15,8 +16,8 @@ MODELS = "models"
 def test_restarts_are_seeded_and_within_the_limits() -> None:
     world = lgp.load(f"{MODELS}/panda_pick_place").world
     x = np.tile(world.q_start(), 3)
-    a = _restart(world, x, np.random.default_rng(1)).reshape(3, -1)
-    b = _restart(world, x, np.random.default_rng(1)).reshape(3, -1)
+    a = restart(world, x, np.random.default_rng(1)).reshape(3, -1)
+    b = restart(world, x, np.random.default_rng(1)).reshape(3, -1)
     lo, hi = world.limits()
     assert np.array_equal(a, b) and np.array_equal(a[0], world.q_start())
     assert (a[1:] >= lo).all() and (a[1:] <= hi).all() and np.abs(a[1] - a[2]).max() > 0.1
@@ -39,20 +40,20 @@ def test_a_failed_keyframe_program_is_retried_with_the_fallback_hessian(monkeypa
     """The retry of a keyframe program IPOPT gave up on (here: at its 2-iteration limit) solves
     with the limited-memory Hessian, the first attempt with the configured one; a first attempt
     that succeeds is not retried."""
-    from lgp.refinement import driver
+    from lgp.refinement import keyframe_stage
     from lgp.refinement.nlp import NlpOptions
     from lgp.refinement.stage import FALLBACK_HESSIAN
 
     problem = lgp.load(f"{MODELS}/panda_pick_place")
     skeleton = lgp.read_skeleton("skeletons/panda_pick_place.yaml", problem)
     hessians: list[str] = []
-    real = driver.solve_stage
+    real = keyframe_stage.solve_stage
 
     def recorded(world, layout, modes, switches, x0, options, hessian, *rest, **kw):  # type: ignore[no-untyped-def]
         hessians.append(hessian)
         return real(world, layout, modes, switches, x0, options, hessian, *rest, **kw)
 
-    monkeypatch.setattr(driver, "solve_stage", recorded)
+    monkeypatch.setattr(keyframe_stage, "solve_stage", recorded)
     opts = RefineOptions(nlp=NlpOptions(max_iter=2))
     bound = keyframe_bound(problem, skeleton, opts)
     assert not bound.feasible and hessians[:2] == [opts.keyframe_hessian, FALLBACK_HESSIAN]
