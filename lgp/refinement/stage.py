@@ -37,15 +37,15 @@ ROUNDS = 2
 THROUGH = 0.01
 #: the Hessian a path run that stopped unconverged and infeasible is solved once more with, from
 #: where it stopped (`solve_stage(recover=True)`), and a failed keyframe program's retry
-#: (lgp.refinement.keyframe_stage.keyframe_bound). The exact-pose Hessians (lgp.refinement.nlp) take each distance
-#: as linear in its bodies' poses; where the nearest points jump between corners of facing faces
-#: (a box set down behind a lip) IPOPT's full steps cycle between two iterates 0.14 rad apart to
-#: the iteration limit. L-BFGS learns the curvature from the iterates instead. Measured:
-#: ur5_gripper_shelf's path, seeds 1, 2, 4, 5, stopped 0.5-4 cm from feasible at 300 iterations;
-#: once more with limited-memory from there, all four were feasible in 46-190 iterations (from
-#: the warm start instead: three); its keyframe program, seeds 0-3, cycled likewise to 300
-#: iterations, and with limited-memory was feasible in 11. As the default Hessian it costs
-#: 1.3-2.5x on the other bundled problems (3 seeds each), so it is the fallback only.
+#: (lgp.refinement.keyframe_stage.keyframe_bound). The exact-pose Hessians (lgp.refinement.nlp)
+#: take each distance as linear in its bodies' poses; where the nearest points jump between corners
+#: of facing faces (a box set down behind a lip) IPOPT's full steps cycle between two iterates 0.14
+#: rad apart to the iteration limit. L-BFGS learns the curvature from the iterates instead.
+#: Measured: ur5_gripper_shelf's path, seeds 1, 2, 4, 5, stopped 0.5-4 cm from feasible at 300
+#: iterations; once more with limited-memory from there, all four were feasible in 46-190
+#: iterations (from the warm start instead: three); its keyframe program, seeds 0-3, cycled
+#: likewise to 300 iterations, and with limited-memory was feasible in 11. As the default Hessian
+#: it costs 1.3-2.5x on the other bundled problems (3 seeds each), so it is the fallback only.
 FALLBACK_HESSIAN = "limited-memory"
 
 

@@ -8,8 +8,11 @@ When it was written (this stop) no seed solved it: the keyframe program closed t
 along y into the y neighbours even once the x ones were gone (lgp.refinement.grasp_sides is
 the fix), and the search spent its budget on moves of one neighbour at a time (the grasp
 conflicts of lgp.search.bounds, the order of lgp.search.tree.occupies and the re-solve from a
-feasible prefix are). The search itself takes 40-100 s (seeds 0-3): it is measured by
-`lgp bench`, not here.
+feasible prefix are). The search itself took 40-100 s (seeds 0-3) then; it is measured by
+`lgp bench`, not here (stop 12: 10 of 10 seeds, median 22 s).
+
+panda_clutter_wall puts a low wall where one neighbour stood: the y axis stays blocked, and
+only moving both x neighbours frees t.
 """
 
 from __future__ import annotations
@@ -50,3 +53,17 @@ def test_moving_the_x_neighbours_first_is_certified_and_rechecked() -> None:
     result = lgp.solve(problem, options, skeleton="skeletons/panda_clutter.yaml")
     assert result.status == "solved", result.reason
     assert recheck(result_dict(problem, result, options)) == []
+
+
+def test_against_the_wall_t_has_boxes_on_three_sides_and_the_wall_on_the_fourth() -> None:
+    scene = lgp.load("models/panda_clutter_wall").scene
+    t, wall = scene.body("t"), scene.body("wall")
+    centre = np.asarray(t.pose, float)[:3, 3]
+    offsets = {n: np.asarray(scene.body(n).pose, float)[:3, 3] - centre for n in ("a", "b", "c")}
+    assert offsets["a"][0] - t.size[0] == pytest.approx(GAP)
+    assert offsets["b"][0] + t.size[0] == pytest.approx(-GAP)
+    assert offsets["c"][1] - t.size[1] == pytest.approx(GAP)
+    wall_at = np.asarray(wall.pose, float)[:3, 3]
+    assert (centre[1] - t.size[1] / 2) - (wall_at[1] + wall.size[1] / 2) == pytest.approx(GAP)  # its -y side
+    assert wall.size[2] == t.size[2]  # as low as t: the palm passes over it on an x grasp
+    assert wall.size[0] < 2 * t.size[0]  # a and b are free on their -y sides: they can be grasped

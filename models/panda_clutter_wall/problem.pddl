@@ -1,0 +1,6 @@
+(define (problem panda-clutter-wall)
+  (:domain blocks)
+  (:objects panda - robot t a b c - movable table bin - surface)
+  (:init (handempty panda) (on t table) (on a table) (on b table) (on c table)
+         (clear t) (clear a) (clear b) (clear c))
+  (:goal (on t bin)))
