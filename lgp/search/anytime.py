@@ -19,7 +19,7 @@ from dataclasses import dataclass, field, replace
 from lgp.logic.skeletons import SearchSpace, Skeleton, StateGraph, space_of
 from lgp.problem import Problem
 from lgp.refinement.driver import Solution, failed_keyframes, refined_path
-from lgp.refinement.stage import limits_of
+from lgp.refinement.stage import UNCONVERGED, limits_of
 from lgp.resources import Limits
 from lgp.search.bounds import PrefixBounds
 from lgp.search.events import Event, Progress, quiet
@@ -42,7 +42,7 @@ class SearchStats:
     skipped: int = 0
     conflicts: int = 0  # conflicts learned (lgp.search.bounds)
     learned_skips: int = 0  # of the skipped nodes, those skipped by a conflict, unsolved
-    revisits: int = 0  # paths solved again after the tree was exhausted (`_revisit`)
+    revisits: int = 0  # failed skeletons solved again after the tree was exhausted (`_revisit`)
     dropped: int = 0
     open_peak: int = 0
     exhausted: bool = False
@@ -206,23 +206,42 @@ def _revisit(problem: Problem, bounds: PrefixBounds, out: SearchOutcome, options
     another seed (`revisit_seed`: other warm-start noise, another OMPL path and another keyframe
     restart), up to `options.revisits` rounds, until one is certified or a limit is hit. A failed
     path is IPOPT's local verdict, and with feasible keyframes not the skeleton's: it is not a
-    reason to answer "infeasible" while the budget lasts."""
+    reason to answer "infeasible" while the budget lasts. So are the skeletons whose keyframe
+    program stopped unconverged within NEAR_MISS of feasible: their keyframes first, with that
+    seed (measured: panda_clutter_wall's skeleton at seeds 0 and 2 stopped 0.7-1.0 mm short at
+    300 iterations; with each of the next three revisit seeds, feasible)."""
     limits = limits_of(options, deadline)
-    tried = [sol.skeleton for sol in out.failed if "path" in sol.stages]
+    tried = [sol.skeleton for sol in out.failed if "path" in sol.stages or _near_miss(sol)]
     for k in range(1, options.revisits + 1):
+        seed = revisit_seed(options.seed, k)
         for skeleton in tried:
             kind = limits.hit()
             if kind is not None:
                 out.limit = kind
                 return
             report("revisit", str(skeleton), f"round {k}")
-            bound = bounds.keyframes(skeleton)
-            sol = refined_path(problem, bound, replace(options, seed=revisit_seed(options.seed, k)), deadline)
             out.stats.revisits += 1
+            bound = bounds.keyframes(skeleton)
+            bound = bound if bound.feasible else bounds.again_with_seed(skeleton, seed)
+            if not bound.feasible:
+                continue
+            sol = refined_path(problem, bound, replace(options, seed=seed), deadline)
             if sol.status == "solved" or stage_limit(sol.status):
                 _record(out, sol, t0, options.action_cost_weight, new=False)
                 report("verdict", str(skeleton), sol.status + (f": {sol.reason}" if sol.reason else ""))
                 return
+
+
+#: [m or rad] a keyframe program stopped unconverged this close to feasible is revisited
+NEAR_MISS = 5e-3
+
+
+def _near_miss(sol: Solution) -> bool:
+    """Whether a skeleton failed at a keyframe program that stopped unconverged (the iteration
+    limit, a failed restoration) within NEAR_MISS of feasible: IPOPT's local verdict."""
+    res = sol.stages.get("keyframes")
+    return "path" not in sol.stages and res is not None and not res.success and \
+        res.status in UNCONVERGED and res.violation < NEAR_MISS
 
 
 def ranking_cost(sol: Solution, action_cost_weight: float) -> float:

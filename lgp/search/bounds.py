@@ -75,13 +75,27 @@ class PrefixBounds:
             self.pruned.discard(skeleton.actions)
         return bound
 
-    def _solve(self, skeleton: Skeleton) -> KeyframeBound:
-        """Solve the keyframe program of skeleton from the longest feasible cached prefix,
-        reported, counted and traced (not cached)."""
+    def again_with_seed(self, skeleton: Skeleton, seed: int) -> KeyframeBound:
+        """The bound of a skeleton whose program failed, solved once more with `seed` (other
+        noise, other IK draws) from the start pose, not from its prefixes' keyframes (the basin
+        it failed in); feasible, it replaces the failure in the cache and the skeleton is no
+        longer pruned (lgp.search.anytime's revisits)."""
+        bound = self._solve(skeleton, seed)
+        if bound.feasible:
+            self.cache[skeleton.actions] = bound
+            self.pruned.discard(skeleton.actions)
+        return bound
+
+    def _solve(self, skeleton: Skeleton, seed: int | None = None) -> KeyframeBound:
+        """Solve the keyframe program of skeleton from the longest feasible cached prefix (with
+        `seed` instead of the options': from the start pose), reported, counted and traced (not
+        cached)."""
         key = skeleton.actions
         self.report("keyframes", str(skeleton))
         self.refined[key] += 1
-        bound = keyframe_bound(self.problem, skeleton, self.options, self._warm_start(key), self.deadline)
+        options, warm = (self.options, self._warm_start(key)) if seed is None else \
+            (replace(self.options, seed=seed), None)
+        bound = keyframe_bound(self.problem, skeleton, options, warm, self.deadline)
         self.trace.append((key, bound.feasible))
         return bound
 
