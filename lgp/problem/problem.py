@@ -73,8 +73,8 @@ class Problem:
         """This problem with the objects `names` put out of everyone's reach (PARKED m away, apart
         from each other), robots and shapes shared: what a conflict is checked in when it must
         hold wherever those objects were put (lgp.search.bounds)."""
-        far = iter(range(len(names)))
-        objects = tuple(replace(b, pose=_parked_pose(next(far))) if b.name in names else b
+        slot = {name: i for i, name in enumerate(sorted(names))}
+        objects = tuple(replace(b, pose=_parked_pose(slot[b.name])) if b.name in slot else b
                         for b in self.scene.objects)
         scene = replace(self.scene, objects=objects)
         problem = replace(self, scene=scene)

@@ -17,9 +17,7 @@ from lgp.logic.skeletons import Skeleton
 from lgp.modes.modes import Mode, Switch, fluent_roles
 from lgp.modes.trajectory import Trajectory
 from lgp.problem import Problem
-from lgp.refinement.blame import (
-    action_violations,
-)
+from lgp.refinement.blame import action_violations
 from lgp.refinement.keyframe_stage import KeyframeBound, keyframe_bound
 from lgp.refinement.layout import Layout
 from lgp.refinement.named_rows import NamedRows

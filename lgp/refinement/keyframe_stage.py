@@ -195,11 +195,12 @@ class _KeyframeRuns:
         hold = hold_at(self.switches, self.modes, k)
         bodies = violated_bodies(prog, res.x, k)
         links = {b for b in bodies if b[0] == "link"}
-        out = []
+        sides = []
         if hold is not None and (grasp_violated(prog, res.x, k) or links & world.hand(hold.robot)):
-            out += side_starts(world, hold, q, decode(prog, res.x, self.modes).frames)
-        for start in [q] + out:  # from the failed run and from each other side: what is in the way there
-            out += self._put_further(prog, start, k, hold)
+            sides = side_starts(world, hold, q, decode(prog, res.x, self.modes).frames)
+        out = sides + self._put_further(prog, q, k, hold, bodies)  # what is in the way, from the failed run
+        for side in sides:  # and from each other side of the grasp
+            out += self._put_further(prog, side, k, hold, violated_bodies(prog, side.ravel(), k))
         arms = sorted({link[1] for link in links if link not in world.hand(link[1])})
         rng = skeleton_rng(self.skeleton, self.options.seed, BRANCH_ATTEMPT)
         for robot in arms:
@@ -209,17 +210,17 @@ class _KeyframeRuns:
         bar = max(_depth_at(prog, res.x, k), CONFLICT_VIOLATION)  # the failed run's depth there
         return [start.ravel() for start in out if _depth_at(prog, start.ravel(), k) < bar]
 
-    def _put_further(self, prog: Program, q: np.ndarray, k: int, hold: Hold | None) -> list[np.ndarray]:
-        """Starts from keyframes q with the objects the skeleton put down that collide at
-        keyframe k (but the one held there) put down further off, and, if k is a release that
-        collides with objects or obstacles, its own object put down further from them
-        (lgp.refinement.placements)."""
-        x, world, sw = q.ravel(), self.problem.world, self.switches[k - 1]
-        bodies = violated_bodies(prog, x, k)
+    def _put_further(self, prog: Program, q: np.ndarray, k: int, hold: Hold | None,
+                     bodies: set) -> list[np.ndarray]:
+        """Starts from keyframes q (`bodies`: those violated at keyframe k there) with the
+        objects the skeleton put down that collide at k (but the one held there) put down
+        further off, and, if k is a release that collides with objects or obstacles, its own
+        object put down further from them (lgp.refinement.placements)."""
+        world, sw = self.problem.world, self.switches[k - 1]
         in_way = sorted({b[1] for b in bodies if b[0] == "object"} - {hold.object if hold else ""})
         if not in_way and not (sw is not None and sw.kind == "release" and bodies):
             return []
-        frames = decode(prog, x, self.modes).frames
+        frames = decode(prog, q.ravel(), self.modes).frames
         out = placement_starts(world, self.switches, q, frames, k, in_way)
         hit = [frames[b[1]][k] if b[0] == "object" else world.scene.body(b[1]).pose
                for b in bodies if b[0] != "link" and b[1] != getattr(sw, "object", None)]

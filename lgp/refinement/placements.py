@@ -57,10 +57,8 @@ def placement_starts(world: World, switches: list[Switch | None], q: np.ndarray,
     moves = []
     for obj in objects:
         keys = releases_of(switches, obj, keyframe)
-        away = frames[obj][keyframe][:2, 3] - centre
-        norm = float(np.linalg.norm(away))
         if keys:
-            moves.append((keys, away / norm if norm > 1e-9 else np.array([1.0, 0.0])))
+            moves.append((keys, _away(frames[obj][keyframe][:2, 3], centre)))
     out: list[np.ndarray] = []
     for shift in SHIFTS if moves else ():
         start, moved = np.array(q, dtype=float), False
@@ -78,11 +76,16 @@ def release_starts(world: World, switches: list[Switch | None], q: np.ndarray, k
     """Keyframe starts (T+1, nq) from keyframes q with the release at `keyframe`, which puts
     its object down at `at` (x, y) [m] where it collides with bodies about `centre` (x, y),
     shifted by each of SHIFTS away from them (where IK reaches)."""
-    away = np.asarray(at, dtype=float) - centre
-    norm = float(np.linalg.norm(away))
-    direction = away / norm if norm > 1e-9 else np.array([1.0, 0.0])
+    direction = _away(np.asarray(at, dtype=float), centre)
     starts = (_shifted(world, switches, q, [keyframe], shift * direction) for shift in SHIFTS)
     return [start for start in starts if start is not None]
+
+
+def _away(at: np.ndarray, centre: np.ndarray) -> np.ndarray:
+    """The unit vector (x, y) from `centre` to `at` (along x where they coincide)."""
+    away = at - centre
+    norm = float(np.linalg.norm(away))
+    return away / norm if norm > 1e-9 else np.array([1.0, 0.0])
 
 
 def _centre(world: World, sw: Switch | None, q: np.ndarray, frames: dict[str, np.ndarray],

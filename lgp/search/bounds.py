@@ -118,10 +118,10 @@ class PrefixBounds:
             context = frozenset((bound.context & movable) | resting) - {last.object}
         else:  # a grasp: the object must not have moved either
             context = frozenset(bound.context & movable) | {last.object}
-        away = context & self.moved(key[:-1])
-        if away and self.fails_apart(key, away):
-            context -= away
-        if context and not context & self.moved(key[:-1]):
+        moved = self.moved(key[:-1])
+        if context & moved and self.fails_apart(key, context & moved):
+            context -= moved
+        if context and not context & moved:
             self.conflicts.setdefault(key[-1], []).append(context)
 
     def fails_apart(self, key: Prefix, away: frozenset[str]) -> bool:
