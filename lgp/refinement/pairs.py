@@ -4,6 +4,12 @@ Rules of the trajectory program (the certificate has its own, lgp.verify):
 - robot links keep `margin` from obstacles, objects, and other robots; a hand is not
   constrained against the object it holds (`held`), and keeps only a contact clearance from
   the object it approaches or has just released (`near`, lgp.refinement.contacts);
+- a hand keeps only a contact clearance, too, from the body under the object it works on, on
+  the steps that touch the object (`under`): the body it takes the object from, on the step
+  that approaches the grasp, and the body it puts it on, on the step that sets it down and the
+  one that leaves it; on the lift after a grasp the bound ramps back up to `margin`, as a lifted
+  object's does. (Fingers that close on a 5 cm box at its centre reach within 1.5 cm of the
+  table: at the scene's default margin of 2 cm, a plain pick-place was answered "no solution".)
 - self-collision pairs of a robot (SRDF) keep 0;
 - an object never collides with what it rests on; it keeps `margin` from obstacles, held or
   resting, but only 0 from bodies that serve as supports (it must come down onto them). (A
@@ -55,7 +61,23 @@ def segment_pairs(world: World, switches: list[Switch | None], modes: list[Mode]
     order, on its last step (`ahead`) or its first (`behind`) or elsewhere (lgp.refinement.contacts)."""
     return mode_pairs(world, modes[segment], hand_free(switches, modes, segment), margin,
                       hand_near(switches, modes, segment, ahead, behind),
-                      settling(switches, segment, ahead, behind), lifted(switches, segment, behind))
+                      settling(switches, segment, ahead, behind), lifted(switches, segment, behind),
+                      under_hand(world, switches, segment, ahead, behind))
+
+
+def under_hand(world: World, switches: list[Switch | None], segment: int, ahead: bool,
+               behind: bool) -> dict[tuple[str, BodyRef], bool]:
+    """(robot, body) -> whether its bound ramps (True: the lift after a grasp) or stays at contact:
+    the bodies under the object a hand grasps or releases at keyframe j+1 (`ahead`: the
+    segment's last step) or released at keyframe j (`behind`: its first step), and the one
+    it was lifted off at keyframe j (`behind`). A handover has none."""
+    out: dict[tuple[str, BodyRef], bool] = {}
+    nxt, prev = adjacent_switches(switches, segment, ahead, behind)
+    for sw, ramps in ((nxt, False), (prev, prev is not None and prev.kind == "grasp")):
+        body = world.body_of_support(sw.support) if sw is not None and sw.kind != "handover" else None
+        if sw is not None and body is not None:
+            out[(sw.robot, body)] = out.get((sw.robot, body), True) and ramps
+    return out
 
 
 def lifted(switches: list[Switch | None], segment: int, behind: bool) -> set[str]:
@@ -79,34 +101,45 @@ def settling(switches: list[Switch | None], segment: int, ahead: bool, behind: b
 def mode_pairs(world: World, mode: Mode, held: set[tuple[str, str]], margin: float,
                near: set[tuple[str, str]] = frozenset(),  # type: ignore[assignment]
                settle: set[str] = frozenset(),  # type: ignore[assignment]
-               lift: set[str] = frozenset()) -> list[Pair]:  # type: ignore[assignment]
+               lift: set[str] = frozenset(),  # type: ignore[assignment]
+               under: dict[tuple[str, BodyRef], bool] | None = None) -> list[Pair]:
     """Every pair that must keep apart in `mode`, in a deterministic order; hands holding an
     object (`held`) are free against it, hands near one (`near`) keep margin 0 from it, held
     objects being set down or lifted off (`settle`) keep 0 from other objects, ramping back to
-    `margin` over the lift (`lift`)."""
-    pairs = _robot_pairs(world, held, near, margin)
+    `margin` over the lift (`lift`); hands keep 0 from the bodies `under` the object they
+    work on (ramping back to `margin` where `under` says so)."""
+    pairs = _robot_pairs(world, held, near, margin, under or {})
     pairs += _object_pairs(world, mode, margin, settle, lift)
     return pairs
 
 
-def _robot_pairs(
-    world: World, held: set[tuple[str, str]], near: set[tuple[str, str]], margin: float
-) -> list[Pair]:
+def _robot_pairs(world: World, held: set[tuple[str, str]], near: set[tuple[str, str]], margin: float,
+                 under: dict[tuple[str, BodyRef], bool]) -> list[Pair]:
     pairs: list[Pair] = []
     names = list(world.robots)
     for r in names:
         hand = world.hand(r)
         for link in world.links(r):
-            pairs += [Pair(link, ("obstacle", o.name), margin, True) for o in world.scene.obstacles]
-            for b in world.scene.objects:
-                if link in hand and (r, b.name) in held:
-                    continue
-                kept = CONTACT if link in hand and (r, b.name) in near else margin
-                pairs.append(Pair(link, ("object", b.name), kept, True))
+            bodies = [("obstacle", o.name) for o in world.scene.obstacles]
+            bodies += [("object", b.name) for b in world.scene.objects
+                       if not (link in hand and (r, b.name) in held)]
+            for body in bodies:
+                if link in hand and (r, body[1]) in near and body[0] == "object":
+                    pairs.append(Pair(link, body, CONTACT, True))
+                else:
+                    pairs.append(_hand_pair(link, body, margin, hand, under.get((r, body))))
         pairs += [Pair(a, b, 0.0, True) for a, b in world.self_pairs(r)]
         for r2 in names[names.index(r) + 1:]:
             pairs += [Pair(a, b, margin, True) for a in world.links(r) for b in world.links(r2)]
     return pairs
+
+
+def _hand_pair(link: BodyRef, body: BodyRef, margin: float, hand: set[BodyRef], ramps: bool | None) -> Pair:
+    """A robot link and a body: `margin` apart, but a hand link only in contact with a body
+    under the object it works on (`ramps` not None), ramping back to `margin` if `ramps`."""
+    if link not in hand or ramps is None:
+        return Pair(link, body, margin, True)
+    return Pair(link, body, CONTACT, True, ramp=margin if ramps else 0.0)
 
 
 def _object_pairs(world: World, mode: Mode, margin: float, settle: set[str], lift: set[str]) -> list[Pair]:

@@ -79,7 +79,10 @@ def test_only_the_lifted_objects_pairs_with_other_objects_ramp(gantry, margin) -
     lift = segment_pairs(problem.world, switches, modes, 1, margin, behind=True)
     pair = _pair(lift, B, A)
     assert pair.moving and pair.margin == CONTACT and pair.ramp == margin  # contact, ramping to margin
-    assert all(p.ramp == 0.0 for p in lift if p is not pair)  # robot links, obstacles: no ramp
+    under = problem.world.body_of_support(switches[0].support)  # what b was lifted off
+    hand = problem.world.hand("g")
+    ramping = {(p.a, p.b) for p in lift if p.ramp and p is not pair}  # the hand leaving b's support alone
+    assert ramping and ramping == {(link, under) for link in hand}
     carry = _pair(segment_pairs(problem.world, switches, modes, 1, margin), B, A)
     assert carry.margin == margin and carry.ramp == 0.0
     set_down = _pair(segment_pairs(problem.world, switches, modes, 1, margin, ahead=True), B, A)
