@@ -4,7 +4,7 @@ Rules of the trajectory program (the certificate has its own, lgp.verify):
 - robot links keep `margin` from obstacles, objects, and other robots; a hand is not
   constrained against the object it holds (`held`), and keeps only a contact clearance from
   the object it approaches or has just released (`near`, lgp.refinement.contacts);
-- a hand keeps only a contact clearance, too, from the body under the object it works on, on
+- a hand keeps only UNDER_CLEARANCE (2 mm), too, from the body under the object it works on, on
   the steps that touch the object (`under`): the body it takes the object from, on the step
   that approaches the grasp, and the body it puts it on, on the step that sets it down and the
   one that leaves it; on the lift after a grasp the bound ramps back up to `margin`, as a lifted
@@ -37,6 +37,15 @@ from lgp.modes.tolerances import Tolerances
 #: iterations at the limit with the dual infeasibility stuck near 0.1
 CONTACT = -Tolerances.contact / 2
 from lgp.refinement.contacts import adjacent_switches, hand_free, hand_near
+
+#: what a hand keeps from the body under the object it works on, on the steps that touch it [m]
+#: (at most the scene's margin): the program's contact clearance between keyframes, here also at
+#: them. Fingers 2 mm clear of the table grasp a Panda's boxes from 2.3 cm up. Measured
+#: (`lgp.solve`, budget 60 s, seeds 0-9): at contact (-0.25 mm) the keyframe programs of
+#: panda_clutter_wall stalled at their iteration limit instead of refuting, 8/10 certified
+#: (median 37 s, against 10/10 and 29 s before the rule); at 2 mm 9/10 (20 s), seeds 10-19 10/10
+#: (20 s; before the rule 10/10, 24 s); at 5 mm 10/10 (21 s), but no 2.5 cm cube
+UNDER_CLEARANCE = 0.002
 
 
 @dataclass(frozen=True)
@@ -106,8 +115,8 @@ def mode_pairs(world: World, mode: Mode, held: set[tuple[str, str]], margin: flo
     """Every pair that must keep apart in `mode`, in a deterministic order; hands holding an
     object (`held`) are free against it, hands near one (`near`) keep margin 0 from it, held
     objects being set down or lifted off (`settle`) keep 0 from other objects, ramping back to
-    `margin` over the lift (`lift`); hands keep 0 from the bodies `under` the object they
-    work on (ramping back to `margin` where `under` says so)."""
+    `margin` over the lift (`lift`); hands keep UNDER_CLEARANCE from the bodies `under` the
+    object they work on (ramping back to `margin` where `under` says so)."""
     pairs = _robot_pairs(world, held, near, margin, under or {})
     pairs += _object_pairs(world, mode, margin, settle, lift)
     return pairs
@@ -135,11 +144,11 @@ def _robot_pairs(world: World, held: set[tuple[str, str]], near: set[tuple[str, 
 
 
 def _hand_pair(link: BodyRef, body: BodyRef, margin: float, hand: set[BodyRef], ramps: bool | None) -> Pair:
-    """A robot link and a body: `margin` apart, but a hand link only in contact with a body
+    """A robot link and a body: `margin` apart, but a hand link only UNDER_CLEARANCE from a body
     under the object it works on (`ramps` not None), ramping back to `margin` if `ramps`."""
     if link not in hand or ramps is None:
         return Pair(link, body, margin, True)
-    return Pair(link, body, CONTACT, True, ramp=margin if ramps else 0.0)
+    return Pair(link, body, min(UNDER_CLEARANCE, margin), True, ramp=margin if ramps else 0.0)
 
 
 def _object_pairs(world: World, mode: Mode, margin: float, settle: set[str], lift: set[str]) -> list[Pair]:

@@ -1,5 +1,5 @@
-"""A hand keeps only a contact clearance from the body under the object it works on, on the steps
-that touch the object (lgp.refinement.pairs `under_hand`): fingers that close on a 5 cm box at
+"""A hand keeps only UNDER_CLEARANCE (2 mm) from the body under the object it works on, on the
+steps that touch the object (lgp.refinement.pairs `under_hand`): fingers that close on a 5 cm box at
 its centre reach within 1.5 cm of the table, so at the scene's default margin (2 cm) a plain
 pick-place was answered "no solution" (every skeleton there is failed at its grasp).
 
@@ -17,7 +17,7 @@ import yaml
 
 import lgp
 from lgp.refinement import pairs
-from lgp.refinement.pairs import CONTACT, Pair, segment_pairs
+from lgp.refinement.pairs import UNDER_CLEARANCE, Pair, segment_pairs
 
 MODELS = Path(__file__).resolve().parents[2] / "models"
 TABLE = ("obstacle", "table")
@@ -56,7 +56,7 @@ def test_the_hand_keeps_contact_from_the_table_on_the_steps_that_touch_the_box(
     margin = problem.scene.options.margin
     found = segment_pairs(problem.world, switches, modes, segment, margin, ahead=ahead, behind=behind)
     hand, arm = _hand_and_arm(problem, found, TABLE)
-    assert all(p.margin == CONTACT and p.ramp == (margin if ramps else 0.0) for p in hand)
+    assert all(p.margin == UNDER_CLEARANCE and p.ramp == (margin if ramps else 0.0) for p in hand)
     assert arm and all(p.margin == margin and p.ramp == 0.0 for p in arm)  # the arm keeps its margin
 
 
@@ -78,7 +78,7 @@ def test_a_stacked_box_lets_the_hand_near_the_box_below_not_the_table(loaded) ->
     margin = problem.scene.options.margin
     set_down = segment_pairs(problem.world, switches, modes, 3, margin, ahead=True)
     hand, _ = _hand_and_arm(problem, set_down, ("object", "b1"))
-    assert all(p.margin == CONTACT for p in hand)
+    assert all(p.margin == UNDER_CLEARANCE for p in hand)
     table, _ = _hand_and_arm(problem, set_down, TABLE)
     assert all(p.margin == margin for p in table)  # b2 goes onto b1, not onto the table
 
@@ -90,18 +90,23 @@ def test_a_handover_has_no_body_under_it(loaded) -> None:  # type: ignore[no-unt
     assert pairs.under_hand(problem.world, switches, j, True, False) == {}  # the switch ahead of segment j
 
 
-def _default_margin(tmp_path: Path) -> Path:
-    """panda_pick_place without its `margin` option: the scene's default, 2 cm."""
+def _default_margin(tmp_path: Path, size: float) -> Path:
+    """panda_pick_place without its `margin` option (the scene's default, 2 cm), its box a cube of
+    `size` [m] on the table."""
     folder = tmp_path / "pick_place"
     shutil.copytree(MODELS / "panda_pick_place", folder)
     scene = yaml.safe_load((folder / "scene.yaml").read_text())
     del scene["options"]["margin"]
+    scene["objects"]["b1"] = {"shape": "box", "size": [size] * 3, "pose": [0.5, -0.2, size / 2]}
     (folder / "scene.yaml").write_text(yaml.safe_dump(scene))
     return folder
 
 
-def test_a_pick_place_at_the_default_margin_is_certified(tmp_path: Path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
-    problem = lgp.load(_default_margin(tmp_path))
+@pytest.mark.parametrize("size", [0.05, 0.025])
+def test_a_pick_place_at_the_default_margin_is_certified(tmp_path: Path, monkeypatch, size: float) -> None:  # type: ignore[no-untyped-def]
+    """Fingers closing on the cube's centre come within 1.5 cm (5 cm cube) and 3 mm (2.5 cm) of the
+    table; the arm keeps its margin."""
+    problem = lgp.load(_default_margin(tmp_path, size))
     assert problem.scene.options.margin == 0.02
     result = lgp.solve(problem, lgp.SolveOptions(seed=0, budget_s=60))
     assert result.status == "solved" and result.best is not None and result.best.certificate.ok

@@ -2,7 +2,7 @@
 
 panda_clutter's skeleton moves n1 and n2 (the boxes on t's x sides) to the table, then picks t.
 The keyframe program puts each down where moving it costs least: 1 cm or less from where it
-stood, in the way of the fingers that must close on t along x. At seed 3 it fails; from the
+stood, in the way of the fingers that must close on t along x. At seed 5 it fails; from the
 start with both carried further off (and the hand turned to the x side), it is feasible."""
 
 from __future__ import annotations
@@ -68,7 +68,7 @@ def test_a_placement_start_carries_the_hand_straight_away_from_the_pick(clutter)
 
 def test_putting_the_neighbours_down_further_off_solves_the_keyframes(clutter, monkeypatch) -> None:  # type: ignore[no-untyped-def]
     problem, skeleton = clutter
-    options = RefineOptions(seed=3)  # (seed 1 no longer needs them: the fingers may near the table)
+    options = RefineOptions(seed=5)  # (seeds 1 and 3 no longer show it: the fingers may near the table)
     assert keyframe_bound(problem, skeleton, options).feasible
     monkeypatch.setattr(placements, "SHIFTS", ())
     assert not keyframe_bound(problem, skeleton, options).feasible  # n1, n2 stay beside t
