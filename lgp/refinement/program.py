@@ -202,11 +202,14 @@ class Candidates:
     offsets: Offsets
     window: float = ACTIVE_WINDOW  # the widest `near` asked for [m]
     all_rows: DistanceRows | None = None
+    _subsets: dict[bytes, tuple[np.ndarray, DistanceRows]] = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
         if self.margins.size:  # farther pairs only need to be known far: coal skips them
-            cap = float(self.margins.max()) + self.window + 0.005
-            self.all_rows = self.rows(np.arange(self.margins.size), cap)
+            self.all_rows = self.rows(np.arange(self.margins.size), self._cap())
+
+    def _cap(self) -> float:
+        return float(self.margins.max()) + self.window + 0.005
 
     def rows(self, idx: np.ndarray, cap: float) -> DistanceRows:
         """The distance rows of candidates idx."""
@@ -227,15 +230,28 @@ class Candidates:
         obstacle = a if a[0] == "obstacle" else b
         return obstacle not in self.world.support_bodies
 
-    def distances(self, x: np.ndarray) -> np.ndarray:
-        """Every candidate's distance [m] at x (capped beyond the largest margin + window + 5 mm)."""
+    def distances(self, x: np.ndarray, among: np.ndarray | None = None) -> np.ndarray:
+        """Every candidate's distance [m] at x (capped beyond the largest margin + window + 5 mm);
+        `among` (a mask): only those rows are evaluated, the others are +inf (a segment's rows:
+        measured on panda_tower3's six segments, evaluating every row of the path after each
+        segment's solve took 0.2 s of its 1.2 s path)."""
         if self.all_rows is None:
             return np.zeros(0)
-        return self.all_rows.distances(np.asarray(x, dtype=float).ravel())
+        x = np.asarray(x, dtype=float).ravel()
+        if among is None or among.all():
+            return self.all_rows.distances(x)
+        key = among.tobytes()
+        if key not in self._subsets:
+            self._subsets[key] = (np.flatnonzero(among), self.rows(np.flatnonzero(among), self._cap()))
+        idx, rows = self._subsets[key]
+        out = np.full(self.margins.size, np.inf)
+        if idx.size:
+            out[idx] = rows.distances(x)
+        return out
 
-    def near(self, x: np.ndarray, window: float) -> np.ndarray:
-        """Rows within `window` [m] (at most `self.window`) of their margin at x."""
-        return self.distances(x) < self.margins + min(window, self.window)
+    def near(self, x: np.ndarray, window: float, among: np.ndarray | None = None) -> np.ndarray:
+        """Rows within `window` [m] (at most `self.window`) of their margin at x (`among`: of those)."""
+        return self.distances(x, among) < self.margins + min(window, self.window)
 
 
 def candidates(world: World, layout: Layout, modes: list[Mode], switches: list[Switch | None],

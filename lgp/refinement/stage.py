@@ -87,7 +87,7 @@ def solve_stage(world: World, layout: Layout, modes: list[Mode], switches: list[
     allowed = part.rows if part is not None else np.ones(initial.margins.size, dtype=bool)
     stage = _Stage(world, layout, modes, switches, options, deadline, named, window, approach, initial, part,
                    allowed)
-    active = initial.near(x0, window) & allowed
+    active = initial.near(x0, window, allowed) & allowed
     through = np.zeros(initial.margins.size, dtype=bool)
     prog, res = stage.rounds(x0, hessian, active, recover, through if fresh else None)
     if fresh and not res.success and through.any() and limits_of(options, deadline).hit() is None:
@@ -140,7 +140,7 @@ class _Stage:
                 if not (recover and res.status in UNCONVERGED and polished is None):
                     return prog, res
                 recover, hessian = False, FALLBACK_HESSIAN
-                active, x0 = active | (_near(prog, res.x, window) & allowed), res.x
+                active, x0 = active | (_near(prog, res.x, window, among=allowed) & allowed), res.x
                 continue
             left = _missed(prog, res.x, allowed, window)
             if left is not None and through is not None:
@@ -178,13 +178,14 @@ def _left_out(prog: Program, res: NlpResult, allowed: np.ndarray, d: np.ndarray)
     return replace(res, success=False, violation=max(res.violation, float(short.max())), worst="collisions")
 
 
-def _near(prog: Program, x: np.ndarray, window: float, d: np.ndarray | None = None) -> np.ndarray:
+def _near(prog: Program, x: np.ndarray, window: float, d: np.ndarray | None = None,
+          among: np.ndarray | None = None) -> np.ndarray:
     """The candidate rows within `window` [m] of their margin at x (`d`: their distances there,
-    if already evaluated)."""
+    if already evaluated; `among`: of those rows only)."""
     cands = prog.candidates
     if cands is None:
         return np.zeros(0, dtype=bool)
-    out: np.ndarray = (cands.distances(x) if d is None else d) < cands.margins + window
+    out: np.ndarray = (cands.distances(x, among) if d is None else d) < cands.margins + window
     return out
 
 
@@ -195,7 +196,7 @@ def _missed(prog: Program, x: np.ndarray, allowed: np.ndarray,
     cands = prog.candidates
     if cands is None or prog.active is None or prog.active[allowed].all():
         return None
-    d = cands.distances(x)
+    d = cands.distances(x, allowed)  # the other rows (+inf) are not this stage's
     if not (~prog.active & allowed & (d < cands.margins - 1e-6)).any():
         return None
     return _near(prog, x, window, d), d

@@ -168,6 +168,20 @@ def test_a_densified_layout_is_split_the_same_way(tower: Tower) -> None:
     assert at_keyframes > 0 and at_extra > 0
 
 
+def test_a_parts_rows_alone_are_evaluated_as_among_all_the_rows(tower: Tower, warm: np.ndarray) -> None:
+    """Candidates.distances(x, among): the part's rows exactly as in the full evaluation, the
+    others +inf (so no test on them can pass), from a cached evaluator per mask."""
+    cands, full = tower.cands, tower.cands.distances(warm)
+    for part in tower.parts[:3]:
+        d = cands.distances(warm, part.rows)
+        np.testing.assert_array_equal(d[part.rows], full[part.rows])
+        assert np.isinf(d[~part.rows]).all()
+        near = cands.near(warm, WINDOW, part.rows)
+        np.testing.assert_array_equal(near, cands.near(warm, WINDOW) & part.rows)
+    assert len(cands._subsets) == 3
+    np.testing.assert_array_equal(cands.distances(warm, np.ones(full.size, dtype=bool)), full)
+
+
 # ---- held_outside and solve_stage with a Part ------------------------------------------------
 
 
@@ -360,6 +374,11 @@ def test_a_feasible_unconverged_run_is_polished_with_the_fallback_hessian(
     assert res.success
 
 
+def _no_rows_near(self: Any, x: np.ndarray, window: float, among: np.ndarray | None = None) -> np.ndarray:
+    """Candidates.near with no row near: an empty active set at first."""
+    return np.zeros(self.margins.size, dtype=bool)
+
+
 def test_a_solution_that_still_leaves_out_violated_rows_after_the_last_round_is_none(
         tower: Tower, warm: np.ndarray, monkeypatch: pytest.MonkeyPatch) -> None:
     """Segment 2 of tower-3 solved with no distance row at first (the active set made empty)
@@ -369,7 +388,7 @@ def test_a_solution_that_still_leaves_out_violated_rows_after_the_last_round_is_
     from lgp.refinement import stage
     from lgp.refinement.program import Candidates
 
-    monkeypatch.setattr(Candidates, "near", lambda self, x, window: np.zeros(self.margins.size, dtype=bool))
+    monkeypatch.setattr(Candidates, "near", _no_rows_near)
     args = (*tower.program_args(), warm, RefineOptions(), HESSIAN, None, no_rows(), WINDOW,
             tower.approaches()[2], tower.cands, tower.parts[2])
     monkeypatch.setattr(stage, "ROUNDS", 0)
@@ -393,7 +412,7 @@ def test_a_fresh_stage_that_went_through_bodies_is_solved_again_from_its_warm_st
     from lgp.refinement import stage
     from lgp.refinement.program import Candidates
 
-    monkeypatch.setattr(Candidates, "near", lambda self, x, window: np.zeros(self.margins.size, dtype=bool))
+    monkeypatch.setattr(Candidates, "near", _no_rows_near)
     monkeypatch.setattr(stage, "ROUNDS", 0)
     runs = _counted_runs(monkeypatch)
     args = (*tower.program_args(), warm, RefineOptions(), HESSIAN, None, no_rows(), WINDOW,
