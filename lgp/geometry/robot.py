@@ -118,6 +118,14 @@ class Robot:
 
         return JointFrames(self.kinematics)
 
+    @cached_property
+    def palm_reach(self) -> float:
+        """How deep [m] the gripper frame may go below an object's top face before the palm
+        touches it (lgp.geometry.palm; infinite without fingers)."""
+        from lgp.geometry.palm import palm_reach
+
+        return palm_reach(self)
+
     @property
     def max_open(self) -> float:
         """Widest finger opening [m] (infinite for a gripper without fingers, e.g. suction)."""

@@ -143,7 +143,8 @@ def _frame_height(problem: Problem, obj: str, hold: dict[str, Any]) -> dict[str,
     the gripper frame's range of heights above the object's centre, along its z axis."""
     robot = problem.world.robots[hold["robot"]]
     span = problem.refinement.grasps.frame_heights(hold["grasp"], problem.scene.body(obj).half_height(),
-                                                   robot.spec.grasp_depth, bool(robot.finger_idx))
+                                                   robot.spec.grasp_depth, bool(robot.finger_idx),
+                                                   robot.palm_reach)
     return {} if span is None else {"frame_height": [round(float(v), 9) for v in span]}
 
 

@@ -6,6 +6,7 @@ It is data (the domain's `refinement.yaml`), so a new domain needs no new code.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 #: mode switches an action can make at its keyframe; `handover`: robot `robot` gives the object
@@ -88,20 +89,24 @@ class GraspRanges:
     top_depth: tuple[float, float] | None = None
 
     def frame_heights(self, kind: str, half_height: float, robot_depth: float | None,
-                      fingers: bool = True) -> tuple[float, float] | None:
+                      fingers: bool = True, reach: float = math.inf) -> tuple[float, float] | None:
         """The range (lo, hi) [m] of the gripper frame's height above the object's centre, along
         its z axis, that a `kind` grasp of an object `half_height` [m] high by a robot with
-        `robot_depth` (its grasp_depth [m], None: the centre) and `fingers` (or not) allows;
-        None for a kind without such a range (`point`: anywhere on the axis inside the object)."""
+        `robot_depth` (its grasp_depth [m], None: the centre, but no deeper than PALM_CLEARANCE
+        short of its palm `reach`, lgp.geometry.palm) and `fingers` (or not) allows; None for a
+        kind without such a range (`point`: anywhere on the axis inside the object)."""
         if kind == "side":
             return self.side_height[0] * half_height, self.side_height[1] * half_height
         if kind != "top":
             return None
-        fixed = half_height if robot_depth is None else robot_depth
+        fixed = min(half_height, max(reach - PALM_CLEARANCE, 0.0)) if robot_depth is None else robot_depth
         lo, hi = self.top_depth if self.top_depth is not None and fingers else (fixed, fixed)
         lo, hi = (min(max(d, 0.0), 2 * half_height) for d in (lo, hi))
         return half_height - hi, half_height - lo
 
+
+#: how far short of its palm a top grasp without a declared depth holds the gripper frame [m]
+PALM_CLEARANCE = 0.002
 
 #: the ranges where refinement.yaml declares none
 DEFAULT_GRASPS = GraspRanges()

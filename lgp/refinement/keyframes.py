@@ -52,17 +52,20 @@ class Hand:
     (`depth` [m], None = at the object's centre), its widest opening `max_open` [m], whether it
     has `fingers` (a suction tool has none: it holds at its face), and where along the object it
     may hold it (`ranges`, the declaration's; None: at one point, the centre height of a side
-    grasp and `depth` of a top grasp)."""
+    grasp and `depth` of a top grasp); `reach`: how deep below the face its palm allows
+    (lgp.geometry.palm)."""
 
     depth: float | None = None
     max_open: float = float("inf")
     ranges: GraspRanges | None = None
     fingers: bool = True
+    reach: float = float("inf")
 
     def heights(self, kind: str, obj: Body) -> tuple[float, float]:
         """The range [m] of the gripper frame's height above `obj`'s centre (object z) a `kind`
         grasp (side or top) allows."""
-        span = (self.ranges or FIXED_GRASPS).frame_heights(kind, obj.half_height(), self.depth, self.fingers)
+        span = (self.ranges or FIXED_GRASPS).frame_heights(kind, obj.half_height(), self.depth, self.fingers,
+                                                           self.reach)
         assert span is not None, kind
         return span
 

@@ -99,7 +99,8 @@ class ObjectTrack:
         keeps its pose relative to the giver's gripper since the giver took it)."""
         grip = pose_from_column(self.gripper_column(str(sw.taker), point))
         robot = self.world.robots[str(sw.taker)]
-        hand = Hand(robot.spec.grasp_depth, robot.max_open, sw.grasps, bool(robot.finger_idx))
+        hand = Hand(robot.spec.grasp_depth, robot.max_open, sw.grasps, bool(robot.finger_idx),
+                    robot.palm_reach)
         body = self.world.scene.body(sw.object)
         return grasp_rows(name, sw.grasp, grip, body, self._pose_at(before, point), hand)
 

@@ -72,7 +72,8 @@ def _height_problem(r: Robot, obj: str, body: Body, kind: str, local: np.ndarray
                     tol: Tolerances) -> str | None:
     """Why the gripper frame (`local`: its pose in the object's frame) is not at a height the
     declared range of a `kind` grasp allows (None: it is, or the kind has no range)."""
-    span = grasps.frame_heights(kind, body.half_height(), r.spec.grasp_depth, bool(r.finger_idx))
+    span = grasps.frame_heights(kind, body.half_height(), r.spec.grasp_depth, bool(r.finger_idx),
+                                r.palm_reach)
     if span is None:
         return None
     z, (lo, hi) = float(local[2, 3]), span

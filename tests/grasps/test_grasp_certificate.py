@@ -101,7 +101,8 @@ def test_within_the_range_fingers_must_still_touch_and_the_hand_not_penetrate(gr
 def test_the_top_grip_is_accepted_anywhere_within_the_declared_depth(grasped) -> None:  # type: ignore
     """An 8 cm cylinder held from the top 1 to 3 cm below its top face (frame 1 to 3 cm above its
     centre): accepted at depths within the range, refused 5 mm beyond either end; with the
-    depth fixed at the centre (the Panda's default) the same grip is refused."""
+    depth fixed at the Panda's default (the centre, 4 cm down, but no deeper than 2 mm short of
+    its palm: 3.54 cm, the frame 4.6 mm above the centre) the same grip is refused."""
     z = _height(grasped, CAN_TOP)
     assert 0.01 - 1e-6 <= z <= 0.03 + 1e-6, z
     for depth in (0.011, 0.02, 0.029):  # the cylinder moved so that its top is `depth` above the frame
@@ -110,7 +111,7 @@ def test_the_top_grip_is_accepted_anywhere_within_the_declared_depth(grasped) ->
         why = _grip(grasped, CAN_TOP, lift=depth - (0.04 - z))
         assert why is not None and "outside the top grasp's declared range [+10.0, +30.0] mm" in why, why
     why = _grip(grasped, CAN_TOP, grasps=FIXED_GRASPS)
-    assert why is not None and "[+0.0, +0.0] mm" in why, why
+    assert why is not None and "[+4.6, +4.6] mm" in why, why
 
 
 def test_a_suction_tool_holds_at_its_face_whatever_the_declared_depth(loaded, solved) -> None:  # type: ignore
