@@ -1,0 +1,5 @@
+(define (problem panda-can)
+  (:domain blocks)
+  (:objects panda - robot can - movable table tray - surface)
+  (:init (handempty panda) (on can table) (clear can))
+  (:goal (on can tray)))

@@ -1,0 +1,5 @@
+(define (problem panda-kitchen)
+  (:domain kitchen)
+  (:objects panda - robot cabbage radish - item table sink stove plate - surface)
+  (:init (handempty panda) (on cabbage table) (on radish table) (sink sink) (stove stove))
+  (:goal (and (cooked cabbage) (on cabbage plate))))

@@ -1,0 +1,5 @@
+(define (problem panda-rotated)
+  (:domain blocks)
+  (:objects panda - robot b1 b2 - movable table goal - surface)
+  (:init (handempty panda) (on b1 table) (on b2 table) (clear b1) (clear b2))
+  (:goal (and (on b1 goal) (on b2 goal))))

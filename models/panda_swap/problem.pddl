@@ -1,0 +1,5 @@
+(define (problem panda-swap)
+  (:domain blocks)
+  (:objects panda - robot a b - movable left right table - surface)
+  (:init (handempty panda) (on a left) (on b right) (clear a) (clear b))
+  (:goal (and (on a right) (on b left))))
