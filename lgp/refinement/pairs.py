@@ -76,10 +76,10 @@ def segment_pairs(world: World, switches: list[Switch | None], modes: list[Mode]
 
 def under_hand(world: World, switches: list[Switch | None], segment: int, ahead: bool,
                behind: bool) -> dict[tuple[str, BodyRef], bool]:
-    """(robot, body) -> whether its bound ramps (True: the lift after a grasp) or stays at contact:
-    the bodies under the object a hand grasps or releases at keyframe j+1 (`ahead`: the
-    segment's last step) or released at keyframe j (`behind`: its first step), and the one
-    it was lifted off at keyframe j (`behind`). A handover has none."""
+    """(robot, body) -> whether its bound ramps back to the margin (True: the lift after a grasp)
+    or stays at UNDER_CLEARANCE: the bodies under the object a hand grasps or releases at
+    keyframe j+1 (`ahead`: the segment's last step) or released at keyframe j (`behind`: its
+    first step), and the one it was lifted off at keyframe j (`behind`). A handover has none."""
     out: dict[tuple[str, BodyRef], bool] = {}
     nxt, prev = adjacent_switches(switches, segment, ahead, behind)
     for sw, ramps in ((nxt, False), (prev, prev is not None and prev.kind == "grasp")):

@@ -242,7 +242,8 @@ class Candidates:
             return self.all_rows.distances(x)
         key = among.tobytes()
         if key not in self._subsets:
-            self._subsets[key] = (np.flatnonzero(among), self.rows(np.flatnonzero(among), self._cap()))
+            idx = np.flatnonzero(among)
+            self._subsets[key] = (idx, self.rows(idx, self._cap()))
         idx, rows = self._subsets[key]
         out = np.full(self.margins.size, np.inf)
         if idx.size:
